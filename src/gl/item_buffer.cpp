@@ -1,0 +1,224 @@
+#include "gl/item_buffer.h"
+
+#include <algorithm>
+#include <numeric>
+#include <string>
+
+#include "core/error.h"
+#include "dayflux_shaders.h"
+
+namespace dayflux::gl {
+
+namespace {
+void compileStage(const Api& gl, unsigned shader, const char* source, const char* stage) {
+  gl.ShaderSource(shader, 1, &source, nullptr);
+  gl.CompileShader(shader);
+  GLint ok = 0;
+  gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048] = {};
+    gl.GetShaderInfoLog(shader, sizeof log, nullptr, log);
+    throw InternalError(std::string("GL ") + stage + " shader did not compile: " + log);
+  }
+}
+}  // namespace
+
+unsigned buildProgram(const Api& gl, const char* vertex_source, const char* fragment_source) {
+  const unsigned vs = gl.CreateShader(GL_VERTEX_SHADER);
+  const unsigned fs = gl.CreateShader(GL_FRAGMENT_SHADER);
+  compileStage(gl, vs, vertex_source, "vertex");
+  compileStage(gl, fs, fragment_source, "fragment");
+  const unsigned program = gl.CreateProgram();
+  gl.AttachShader(program, vs);
+  gl.AttachShader(program, fs);
+  gl.LinkProgram(program);
+  gl.DeleteShader(vs);
+  gl.DeleteShader(fs);
+  GLint ok = 0;
+  gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[2048] = {};
+    gl.GetProgramInfoLog(program, sizeof log, nullptr, log);
+    throw InternalError(std::string("GL program did not link: ") + log);
+  }
+  return program;
+}
+
+glm::dmat4 reversedPerspective(double u0, double u1, double v0, double v1, double near) {
+  // x_ndc = (2 (x / -z) - (u1 + u0)) / (u1 - u0); depth = near / -z.
+  glm::dmat4 m(0.0);
+  m[0][0] = 2.0 / (u1 - u0);
+  m[2][0] = (u1 + u0) / (u1 - u0);
+  m[1][1] = 2.0 / (v1 - v0);
+  m[2][1] = (v1 + v0) / (v1 - v0);
+  m[3][2] = near;
+  m[2][3] = -1.0;
+  return m;
+}
+
+glm::dmat4 reversedOrtho(double u0, double u1, double v0, double v1, double near, double far) {
+  glm::dmat4 m(1.0);
+  m[0][0] = 2.0 / (u1 - u0);
+  m[3][0] = -(u1 + u0) / (u1 - u0);
+  m[1][1] = 2.0 / (v1 - v0);
+  m[3][1] = -(v1 + v0) / (v1 - v0);
+  // depth = (far - d) / (far - near) with d = -z.
+  m[2][2] = 1.0 / (far - near);
+  m[3][2] = far / (far - near);
+  return m;
+}
+
+glm::dmat4 cameraMatrix(const glm::dvec3& eye, const glm::dvec3& right, const glm::dvec3& up,
+                        const glm::dvec3& forward) {
+  glm::dmat4 m(1.0);
+  for (int i = 0; i < 3; ++i) {
+    m[i][0] = right[i];
+    m[i][1] = up[i];
+    m[i][2] = -forward[i];
+  }
+  m[3][0] = -glm::dot(right, eye);
+  m[3][1] = -glm::dot(up, eye);
+  m[3][2] = glm::dot(forward, eye);
+  return m;
+}
+
+ItemBufferRenderer::ItemBufferRenderer(Context& context, const ItemGeometry& geometry)
+    : context_(context), cull_groups_(geometry.cull_groups) {
+  const Api& gl = context_.api();
+  const size_t tri_count = geometry.ids.size();
+  DAYFLUX_CHECK_EQ(geometry.corners.size(), 3 * tri_count);
+  DAYFLUX_CHECK_EQ(geometry.groups.size(), tri_count);
+  triangle_count_ = tri_count;
+
+  // Positions go to the GPU relative to the middle of the scene, so float keeps sub-millimetre
+  // precision for any site a building sits on.
+  glm::dvec3 lo(1e300), hi(-1e300);
+  for (const auto& p : geometry.corners) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  origin_ = tri_count ? 0.5 * (lo + hi) : glm::dvec3(0.0);
+
+  std::vector<uint32_t> order(tri_count);
+  std::iota(order.begin(), order.end(), 0u);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](uint32_t a, uint32_t b) { return geometry.groups[a] < geometry.groups[b]; });
+  struct Vertex {
+    float x, y, z;
+    uint32_t id;
+  };
+  std::vector<Vertex> vertices;
+  vertices.reserve(3 * tri_count);
+  for (size_t k = 0; k < tri_count; ++k) {
+    const uint32_t t = order[k];
+    const uint8_t g = geometry.groups[t];
+    DAYFLUX_CHECK_LT(g, 32);
+    if (ranges_.empty() || ranges_.back().group != g) ranges_.push_back({g, int(3 * k), 0});
+    ranges_.back().count += 3;
+    for (int c = 0; c < 3; ++c) {
+      const glm::dvec3 p = geometry.corners[3 * t + c] - origin_;
+      vertices.push_back({float(p.x), float(p.y), float(p.z), geometry.ids[t]});
+    }
+  }
+
+  program_ = buildProgram(gl, shaders::item_buffer_vert, shaders::item_buffer_frag);
+  view_projection_location_ = gl.GetUniformLocation(program_, "view_projection");
+  gl.GenVertexArrays(1, &vao_);
+  gl.BindVertexArray(vao_);
+  gl.GenBuffers(1, &vbo_);
+  gl.BindBuffer(GL_ARRAY_BUFFER, vbo_);
+  gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(Vertex)), vertices.data(),
+                GL_STATIC_DRAW);
+  gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), nullptr);
+  gl.EnableVertexAttribArray(0);
+  gl.VertexAttribIPointer(1, 1, GL_UNSIGNED_INT, sizeof(Vertex),
+                          reinterpret_cast<const void*>(offsetof(Vertex, id)));
+  gl.EnableVertexAttribArray(1);
+  gl.BindVertexArray(0);
+}
+
+ItemBufferRenderer::~ItemBufferRenderer() {
+  const Api& gl = context_.api();
+  if (fbo_) gl.DeleteFramebuffers(1, &fbo_);
+  if (colour_rb_) gl.DeleteRenderbuffers(1, &colour_rb_);
+  if (depth_rb_) gl.DeleteRenderbuffers(1, &depth_rb_);
+  if (vbo_) gl.DeleteBuffers(1, &vbo_);
+  if (vao_) gl.DeleteVertexArrays(1, &vao_);
+  if (program_) gl.DeleteProgram(program_);
+}
+
+void ItemBufferRenderer::ensureFramebuffer(int width, int height) {
+  if (fbo_ && width == fb_width_ && height == fb_height_) return;
+  const Api& gl = context_.api();
+  if (!fbo_) {
+    gl.GenFramebuffers(1, &fbo_);
+    gl.GenRenderbuffers(1, &colour_rb_);
+    gl.GenRenderbuffers(1, &depth_rb_);
+  }
+  gl.BindRenderbuffer(GL_RENDERBUFFER, colour_rb_);
+  gl.RenderbufferStorage(GL_RENDERBUFFER, GL_R32UI, width, height);
+  gl.BindRenderbuffer(GL_RENDERBUFFER, depth_rb_);
+  gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width, height);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_rb_);
+  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb_);
+  const GLenum status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
+  if (status != GL_FRAMEBUFFER_COMPLETE) {
+    throw InternalError("item buffer framebuffer " + std::to_string(width) + "x" +
+                        std::to_string(height) + " incomplete (status " + std::to_string(status) +
+                        ")");
+  }
+  fb_width_ = width;
+  fb_height_ = height;
+}
+
+void ItemBufferRenderer::render(const std::vector<View>& views, int width, int height,
+                                uint32_t group_mask, std::vector<uint32_t>& ids) {
+  const Api& gl = context_.api();
+  ensureFramebuffer(width, height);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  const GLenum draw_buffer = GL_COLOR_ATTACHMENT0;
+  gl.DrawBuffers(1, &draw_buffer);
+  gl.Viewport(0, 0, width, height);
+  gl.Disable(GL_SCISSOR_TEST);
+  const GLuint zero[4] = {0, 0, 0, 0};
+  gl.ClearBufferuiv(GL_COLOR, 0, zero);
+  const GLfloat far_depth = 0.0f;
+  gl.ClearBufferfv(GL_DEPTH, 0, &far_depth);
+
+  gl.ClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.DepthFunc(GL_GREATER);
+  gl.DepthMask(GL_TRUE);
+  gl.Enable(GL_SCISSOR_TEST);
+  gl.FrontFace(GL_CCW);
+  gl.CullFace(GL_BACK);
+  gl.UseProgram(program_);
+  gl.BindVertexArray(vao_);
+  glm::dmat4 to_origin(1.0);
+  to_origin[3] = glm::dvec4(origin_, 1.0);
+  for (const View& view : views) {
+    gl.Viewport(view.x, view.y, view.width, view.height);
+    gl.Scissor(view.x, view.y, view.width, view.height);
+    const glm::mat4 vp(view.view_projection * to_origin);
+    gl.UniformMatrix4fv(view_projection_location_, 1, GL_FALSE, &vp[0][0]);
+    for (const Range& r : ranges_) {
+      if (!(group_mask & (1u << r.group))) continue;
+      if (cull_groups_ & (1u << r.group)) {
+        gl.Enable(GL_CULL_FACE);
+      } else {
+        gl.Disable(GL_CULL_FACE);
+      }
+      gl.DrawArrays(GL_TRIANGLES, r.first, r.count);
+    }
+  }
+  gl.Disable(GL_SCISSOR_TEST);
+  ids.resize(size_t(width) * size_t(height));
+  gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
+  gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
+  gl.ReadPixels(0, 0, width, height, GL_RED_INTEGER, GL_UNSIGNED_INT, ids.data());
+  const GLenum err = gl.GetError();
+  if (err != GL_NO_ERROR) throw InternalError("GL error " + std::to_string(err) + " in item buffer");
+}
+
+}  // namespace dayflux::gl

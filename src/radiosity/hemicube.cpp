@@ -1,0 +1,111 @@
+#include "radiosity/hemicube.h"
+
+#include <cmath>
+
+#include "core/error.h"
+
+namespace dayflux {
+
+double formFactorParallelCorner(double a, double b) {
+  const double sa = std::sqrt(1 + a * a), sb = std::sqrt(1 + b * b);
+  return (a / sa * std::atan(b / sa) + b / sb * std::atan(a / sb)) / (2 * kPiValue);
+}
+
+double formFactorPerpendicularCorner(double w, double h) {
+  const double s = std::sqrt(1 + h * h);
+  return (std::atan(w) - std::atan(w / s) / s) / (2 * kPiValue);
+}
+
+namespace {
+// Signed "antiderivatives": the integrands are even in the sideways coordinates, so the corner
+// form factors extended as odd functions give any rectangle by inclusion and exclusion.
+double parallelG(double x, double y) {
+  const double sx = x < 0 ? -1 : 1, sy = y < 0 ? -1 : 1;
+  return sx * sy * formFactorParallelCorner(std::abs(x), std::abs(y));
+}
+double perpendicularP(double u, double v) {
+  return (u < 0 ? -1 : 1) * formFactorPerpendicularCorner(std::abs(u), v);
+}
+}  // namespace
+
+HemicubeLayout::HemicubeLayout(int resolution) : n_(resolution) {
+  if (n_ < 8 || n_ % 2 != 0 || n_ > 8192) {
+    throw InputError("option --hemicube", "",
+                     "resolution " + std::to_string(n_) + " must be even and within 8..8192");
+  }
+  const glm::dvec3 X(1, 0, 0), Y(0, 1, 0), Z(0, 0, 1);
+  // right = forward x up, so each face camera is right-handed.
+  faces_[0] = {glm::cross(Z, Y), Y, Z, -1.0, 0, n_};
+  const glm::dvec3 side_forward[4] = {X, -X, Y, -Y};
+  for (int k = 0; k < 4; ++k) {
+    faces_[1 + k] = {glm::cross(side_forward[k], Z), Z, side_forward[k], 0.0, n_ + k * n_ / 2,
+                     n_ / 2};
+  }
+  const size_t cells = size_t(n_) * size_t(3 * n_);
+  delta_ff_.assign(cells, 0.0);
+  direction_.assign(cells, glm::dvec3(0));
+  const double step = 2.0 / n_;
+  for (int f = 0; f < 5; ++f) {
+    const Face& face = faces_[f];
+    for (int row = 0; row < face.rows; ++row) {
+      const double v0 = face.v0 + row * step, v1 = v0 + step;
+      for (int col = 0; col < n_; ++col) {
+        const double u0 = -1 + col * step, u1 = u0 + step;
+        const size_t cell = size_t(face.row0 + row) * n_ + col;
+        delta_ff_[cell] = f == 0 ? parallelG(u1, v1) - parallelG(u0, v1) - parallelG(u1, v0) +
+                                       parallelG(u0, v0)
+                                 : perpendicularP(u1, v1) - perpendicularP(u0, v1) -
+                                       perpendicularP(u1, v0) + perpendicularP(u0, v0);
+        direction_[cell] = glm::normalize(face.right * (0.5 * (u0 + u1)) +
+                                          face.up * (0.5 * (v0 + v1)) + face.forward);
+      }
+    }
+  }
+  mirror_.resize(cells);
+  for (size_t c = 0; c < cells; ++c) {
+    const glm::dvec3 d = direction_[c];
+    const int m = cellOf({-d.x, d.y, d.z});
+    DAYFLUX_CHECK_GE(m, 0);
+    mirror_[c] = uint32_t(m);
+  }
+}
+
+int HemicubeLayout::cellOf(const glm::dvec3& d) const {
+  if (d.z < 0) return -1;
+  // The face is the one the direction leaves the cube through: the largest component.
+  int f;
+  const double ax = std::abs(d.x), ay = std::abs(d.y);
+  if (d.z >= ax && d.z >= ay) {
+    f = 0;
+  } else if (ax >= ay) {
+    f = d.x > 0 ? 1 : 2;
+  } else {
+    f = d.y > 0 ? 3 : 4;
+  }
+  const Face& face = faces_[f];
+  const double depth = glm::dot(d, face.forward);
+  const double u = glm::dot(d, face.right) / depth, v = glm::dot(d, face.up) / depth;
+  const int col = std::clamp(int(std::floor((u + 1) * 0.5 * n_)), 0, n_ - 1);
+  const int row = std::clamp(int(std::floor((v - face.v0) * 0.5 * n_)), 0, face.rows - 1);
+  return (face.row0 + row) * n_ + col;
+}
+
+std::vector<gl::View> HemicubeLayout::views(const glm::dvec3& eye, const Frame& frame,
+                                            double near) const {
+  std::vector<gl::View> out;
+  out.reserve(5);
+  for (const Face& face : faces_) {
+    gl::View v;
+    v.x = 0;
+    v.y = face.row0;
+    v.width = n_;
+    v.height = face.rows;
+    const glm::dmat4 camera = gl::cameraMatrix(eye, frame.toWorld(face.right),
+                                               frame.toWorld(face.up), frame.toWorld(face.forward));
+    v.view_projection = gl::reversedPerspective(-1, 1, face.v0, 1, near) * camera;
+    out.push_back(v);
+  }
+  return out;
+}
+
+}  // namespace dayflux

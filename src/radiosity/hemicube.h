@@ -1,0 +1,62 @@
+#pragma once
+// The hemicube: one full face and four half faces around a point, N x N cells on the full face.
+// All five are packed into one N x 3N item buffer (full face in rows 0..N-1, then the four half
+// faces of N/2 rows each) so a hemicube is drawn and read back in one go. Each cell's delta form
+// factor is the exact form factor from the differential area at the centre to the cell (the
+// closed forms for a differential element to a parallel and to a perpendicular rectangle), not
+// the value at the cell centre, so the cells of a face sum to the face's exact share.
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/math.h"
+#include "gl/item_buffer.h"
+
+namespace dayflux {
+
+class HemicubeLayout {
+ public:
+  explicit HemicubeLayout(int resolution);
+
+  int resolution() const { return n_; }
+  int width() const { return n_; }
+  int height() const { return 3 * n_; }
+  size_t cellCount() const { return delta_ff_.size(); }
+  double deltaFormFactor(size_t cell) const { return delta_ff_[cell]; }
+  const std::vector<double>& deltaFormFactors() const { return delta_ff_; }
+  // Unit direction through the cell centre in the hemicube's local frame (z along the normal).
+  const glm::dvec3& localDirection(size_t cell) const { return direction_[cell]; }
+  // The cell seen in local direction d (d.z >= 0), or -1 when d is below the horizon.
+  int cellOf(const glm::dvec3& d) const;
+  // The cell whose direction is this cell's mirrored in the local t1 axis: (-x, y, z). With the
+  // outward frame (t1, -t2, -n), a cell of the inward hemicube at (x, y, z) looks along the
+  // reverse of the outward cell at (-x, y, z): the window's "reversed" hemicube.
+  size_t mirroredCell(size_t cell) const { return mirror_[cell]; }
+
+  // The five views of a hemicube at `eye` with local axes `frame`.
+  std::vector<gl::View> views(const glm::dvec3& eye, const Frame& frame, double near) const;
+
+ private:
+  struct Face {
+    glm::dvec3 right, up, forward;  // local
+    double v0;                      // -1 for the full face, 0 for the half faces
+    int row0, rows;
+  };
+  int n_;
+  Face faces_[5];
+  std::vector<double> delta_ff_;
+  std::vector<glm::dvec3> direction_;
+  std::vector<uint32_t> mirror_;
+};
+
+// Closed forms (VALIDATION.md 6.1, 6.2), exposed for the tests.
+// Differential element to the rectangle [0,a]x[0,b] in a parallel plane at distance 1, with the
+// element's normal through the corner (0,0).
+double formFactorParallelCorner(double a, double b);
+// Differential element (normal up) to the rectangle of width w and height h in a perpendicular
+// plane at distance 1, its lower edge in the element's plane and one lower corner at the foot of
+// the perpendicular.
+double formFactorPerpendicularCorner(double w, double h);
+
+}  // namespace dayflux

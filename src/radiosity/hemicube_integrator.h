@@ -1,0 +1,67 @@
+#pragma once
+// From a hemicube item buffer to what each element receives, with the paper's hybrid step:
+// an element that covers fewer cells than a threshold is not credited with its few cells (which
+// over- or under-count it by whole cells: mottling) but with the analytic point-to-element form
+// factor along a ray through its centre, when the item buffer shows nothing nearer than the
+// element in that direction. The rays' total over those elements is scaled to the total of their
+// cells, so a hemicube still hands out exactly what it covers (energy is conserved) while the
+// share of each small element follows the smooth analytic value.
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/math.h"
+#include "radiosity/hemicube.h"
+#include "scene/mesh.h"
+
+namespace dayflux {
+
+struct HybridOptions {
+  bool enabled = true;
+  int threshold_cells = 128;
+};
+
+// One element's share of a hemicube.
+struct HemicubeShare {
+  uint32_t element;
+  glm::dvec3 value;  // sum over its cells of weight * delta form factor, or the ray's value
+};
+
+class HemicubeIntegrator {
+ public:
+  HemicubeIntegrator(const HemicubeLayout& layout, const Mesh& mesh, HybridOptions hybrid);
+
+  // `ids`: the hemicube's item buffer rendered at `eye` with axes `frame`.
+  // `accepts(j)`: element j can receive (its role is wanted); elements seen from behind never
+  //   receive (the back of a single-sided surface absorbs).
+  // `weights`: per-cell RGB weight (flux or luminance per unit delta form factor), or nullptr for
+  //   weight 1 in every cell.
+  // Returns the shares; `empty` receives the weighted sum over cells where nothing was drawn.
+  const std::vector<HemicubeShare>& integrate(const std::vector<uint32_t>& ids,
+                                              const glm::dvec3& eye, const Frame& frame,
+                                              const std::function<bool(uint32_t)>& accepts,
+                                              const std::vector<glm::dvec3>* weights,
+                                              glm::dvec3* empty = nullptr);
+
+  // How many elements the last integrate() settled by rays (for tests and statistics).
+  size_t lastRayCount() const { return last_ray_count_; }
+
+ private:
+  bool rayReaches(const std::vector<uint32_t>& ids, const glm::dvec3& eye, const glm::dvec3& dir,
+                  double distance, uint32_t element, int cell) const;
+
+  const HemicubeLayout& layout_;
+  const Mesh& mesh_;
+  HybridOptions hybrid_;
+  std::vector<uint32_t> cells_;      // per element: cells covered in this hemicube
+  std::vector<glm::dvec3> sum_;      // per element: weighted delta form factor
+  std::vector<double> sum_ff_;       // per element: plain delta form factor
+  std::vector<uint32_t> touched_;
+  std::vector<HemicubeShare> shares_;
+  std::vector<HemicubeShare> fallback_;
+  size_t last_ray_count_ = 0;
+};
+
+}  // namespace dayflux

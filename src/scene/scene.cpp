@@ -1,0 +1,37 @@
+#include "scene/scene.h"
+
+namespace dayflux {
+
+const char* roleName(Role r) {
+  switch (r) {
+    case Role::Interior: return "interior";
+    case Role::Exterior: return "exterior";
+    case Role::Window: return "window";
+    case Role::Opening: return "opening";
+  }
+  return "?";
+}
+
+std::optional<Role> parseRole(const std::string& s) {
+  if (s == "interior") return Role::Interior;
+  if (s == "exterior") return Role::Exterior;
+  if (s == "window") return Role::Window;
+  if (s == "opening") return Role::Opening;
+  return std::nullopt;
+}
+
+size_t Scene::triangleCount() const {
+  size_t n = 0;
+  for (const auto& s : surfaces) n += s.triangles.size();
+  return n;
+}
+
+size_t Scene::triangleCount(Role r) const {
+  size_t n = 0;
+  for (const auto& s : surfaces) {
+    if (s.role == r) n += s.triangles.size();
+  }
+  return n;
+}
+
+}  // namespace dayflux
