@@ -50,15 +50,19 @@ target_compile_options(dayflux_lib PRIVATE -Wall -Wextra)
 target_link_libraries(dayflux_lib PUBLIC PkgConfig::OSMESA OpenGL::EGL glm::glm TinyGLTF::TinyGLTF
                       OpenEXR::OpenEXR PkgConfig::STB nlohmann_json::nlohmann_json Threads::Threads)
 
-add_executable(dayflux src/cmd/main.cpp)
+# The command line's parsing lives in its own library so the tests and the fuzzers reach it.
 file(GLOB DAYFLUX_CMD_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cmd/*.cpp)
-target_sources(dayflux PRIVATE ${DAYFLUX_CMD_SOURCES})
-target_link_libraries(dayflux PRIVATE dayflux_lib)
+list(FILTER DAYFLUX_CMD_SOURCES EXCLUDE REGEX "/main\\.cpp$")
+add_library(dayflux_cli STATIC ${DAYFLUX_CMD_SOURCES})
+target_link_libraries(dayflux_cli PUBLIC dayflux_lib)
+target_compile_options(dayflux_cli PRIVATE -Wall -Wextra)
+add_executable(dayflux src/cmd/main.cpp)
+target_link_libraries(dayflux PRIVATE dayflux_cli)
 
 file(GLOB DAYFLUX_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
 if(DAYFLUX_BENCH_SOURCES)
   add_executable(dayflux_bench ${DAYFLUX_BENCH_SOURCES})
-  target_link_libraries(dayflux_bench PRIVATE dayflux_lib)
+  target_link_libraries(dayflux_bench PRIVATE dayflux_cli)
 endif()
 
 if(DAYFLUX_TESTS)

@@ -85,7 +85,9 @@ namespace dayflux::gl {
   X(PFNGLUNIFORM1FPROC, Uniform1f) \
   X(PFNGLUNIFORM2FPROC, Uniform2f) \
   X(PFNGLUNIFORM3FPROC, Uniform3f) \
-  X(PFNGLUNIFORM4FPROC, Uniform4f)
+  X(PFNGLUNIFORM4FPROC, Uniform4f) \
+  X(PFNGLUNIFORM1UIPROC, Uniform1ui) \
+  X(PFNGLTEXBUFFERPROC, TexBuffer)
 
 struct Api {
 #define DAYFLUX_GL_DECLARE(type, name) type name = nullptr;

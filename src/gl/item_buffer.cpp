@@ -105,7 +105,8 @@ ItemBufferRenderer::ItemBufferRenderer(Context& context, const ItemGeometry& geo
                    [&](uint32_t a, uint32_t b) { return geometry.groups[a] < geometry.groups[b]; });
   struct Vertex {
     float x, y, z;
-    uint32_t id;
+    float a, b;
+    uint32_t id, base, divisions, flags;
   };
   std::vector<Vertex> vertices;
   vertices.reserve(3 * tri_count);
@@ -117,23 +118,62 @@ ItemBufferRenderer::ItemBufferRenderer(Context& context, const ItemGeometry& geo
     ranges_.back().count += 3;
     for (int c = 0; c < 3; ++c) {
       const glm::dvec3 p = geometry.corners[3 * t + c] - origin_;
-      vertices.push_back({float(p.x), float(p.y), float(p.z), geometry.ids[t]});
+      const glm::vec2 l = geometry.locate.empty() ? glm::vec2(0) : geometry.locate[3 * t + c];
+      vertices.push_back({float(p.x), float(p.y), float(p.z), l.x, l.y, geometry.ids[t],
+                          geometry.base.empty() ? 0u : geometry.base[t],
+                          geometry.divisions.empty() ? (1u | 1u << 16) : geometry.divisions[t],
+                          geometry.flags.empty() ? 0u : uint32_t(geometry.flags[t])});
     }
+  }
+
+  constexpr int kClusterTriangles = 96;
+  for (Range& r : ranges_) {
+    r.first_cluster = clusters_.size();
+    for (int v = r.first; v < r.first + r.count; v += 3 * kClusterTriangles) {
+      Cluster c{v, std::min(3 * kClusterTriangles, r.first + r.count - v), glm::vec3(1e30f),
+                glm::vec3(-1e30f)};
+      for (int k = c.first; k < c.first + c.count; ++k) {
+        const glm::vec3 p(vertices[size_t(k)].x, vertices[size_t(k)].y, vertices[size_t(k)].z);
+        c.lo = glm::min(c.lo, p);
+        c.hi = glm::max(c.hi, p);
+      }
+      clusters_.push_back(c);
+    }
+    r.cluster_count = clusters_.size() - r.first_cluster;
   }
 
   program_ = buildProgram(gl, shaders::item_buffer_vert, shaders::item_buffer_frag);
   view_projection_location_ = gl.GetUniformLocation(program_, "view_projection");
+  resolve_location_ = gl.GetUniformLocation(program_, "resolve_roles");
+  table_location_ = gl.GetUniformLocation(program_, "triangle_table");
+  // The triangle grids' sub-item table, as a buffer texture (one entry even when empty: a
+  // zero-sized buffer texture is not allowed).
+  std::vector<uint32_t> table = geometry.table;
+  if (table.empty()) table.push_back(0);
+  gl.GenBuffers(1, &table_buffer_);
+  gl.BindBuffer(GL_TEXTURE_BUFFER, table_buffer_);
+  gl.BufferData(GL_TEXTURE_BUFFER, GLsizeiptr(table.size() * sizeof(uint32_t)), table.data(),
+                GL_STATIC_DRAW);
+  gl.GenTextures(1, &table_texture_);
+  gl.BindTexture(GL_TEXTURE_BUFFER, table_texture_);
+  gl.TexBuffer(GL_TEXTURE_BUFFER, GL_R32UI, table_buffer_);
+  gl.BindTexture(GL_TEXTURE_BUFFER, 0);
+  gl.BindBuffer(GL_TEXTURE_BUFFER, 0);
   gl.GenVertexArrays(1, &vao_);
   gl.BindVertexArray(vao_);
   gl.GenBuffers(1, &vbo_);
   gl.BindBuffer(GL_ARRAY_BUFFER, vbo_);
   gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(Vertex)), vertices.data(),
                 GL_STATIC_DRAW);
+  auto offset = [](size_t o) { return reinterpret_cast<const void*>(o); };
   gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), nullptr);
-  gl.EnableVertexAttribArray(0);
-  gl.VertexAttribIPointer(1, 1, GL_UNSIGNED_INT, sizeof(Vertex),
-                          reinterpret_cast<const void*>(offsetof(Vertex, id)));
-  gl.EnableVertexAttribArray(1);
+  gl.VertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex), offset(offsetof(Vertex, a)));
+  gl.VertexAttribIPointer(2, 1, GL_UNSIGNED_INT, sizeof(Vertex), offset(offsetof(Vertex, id)));
+  gl.VertexAttribIPointer(3, 1, GL_UNSIGNED_INT, sizeof(Vertex), offset(offsetof(Vertex, base)));
+  gl.VertexAttribIPointer(4, 1, GL_UNSIGNED_INT, sizeof(Vertex),
+                          offset(offsetof(Vertex, divisions)));
+  gl.VertexAttribIPointer(5, 1, GL_UNSIGNED_INT, sizeof(Vertex), offset(offsetof(Vertex, flags)));
+  for (unsigned a = 0; a < 6; ++a) gl.EnableVertexAttribArray(a);
   gl.BindVertexArray(0);
 }
 
@@ -143,6 +183,8 @@ ItemBufferRenderer::~ItemBufferRenderer() {
   if (colour_rb_) gl.DeleteRenderbuffers(1, &colour_rb_);
   if (depth_rb_) gl.DeleteRenderbuffers(1, &depth_rb_);
   if (vbo_) gl.DeleteBuffers(1, &vbo_);
+  if (table_texture_) gl.DeleteTextures(1, &table_texture_);
+  if (table_buffer_) gl.DeleteBuffers(1, &table_buffer_);
   if (vao_) gl.DeleteVertexArrays(1, &vao_);
   if (program_) gl.DeleteProgram(program_);
 }
@@ -173,7 +215,8 @@ void ItemBufferRenderer::ensureFramebuffer(int width, int height) {
 }
 
 void ItemBufferRenderer::render(const std::vector<View>& views, int width, int height,
-                                uint32_t group_mask, std::vector<uint32_t>& ids) {
+                                uint32_t group_mask, uint32_t resolve_roles,
+                                std::vector<uint32_t>& ids) {
   const Api& gl = context_.api();
   ensureFramebuffer(width, height);
   gl.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
@@ -194,22 +237,59 @@ void ItemBufferRenderer::render(const std::vector<View>& views, int width, int h
   gl.FrontFace(GL_CCW);
   gl.CullFace(GL_BACK);
   gl.UseProgram(program_);
+  gl.Uniform1ui(resolve_location_, resolve_roles);
+  gl.ActiveTexture(GL_TEXTURE0);
+  gl.BindTexture(GL_TEXTURE_BUFFER, table_texture_);
+  gl.Uniform1i(table_location_, 0);
   gl.BindVertexArray(vao_);
   glm::dmat4 to_origin(1.0);
   to_origin[3] = glm::dvec4(origin_, 1.0);
   for (const View& view : views) {
     gl.Viewport(view.x, view.y, view.width, view.height);
     gl.Scissor(view.x, view.y, view.width, view.height);
-    const glm::mat4 vp(view.view_projection * to_origin);
+    const glm::dmat4 clip = view.view_projection * to_origin;
+    const glm::mat4 vp(clip);
     gl.UniformMatrix4fv(view_projection_location_, 1, GL_FALSE, &vp[0][0]);
+    // Clip-space half-spaces 0 <= z <= w, -w <= x, y <= w as planes in origin-relative space.
+    glm::dvec4 planes[6];
+    const glm::dmat4 t = glm::transpose(clip);
+    planes[0] = t[3] + t[0];
+    planes[1] = t[3] - t[0];
+    planes[2] = t[3] + t[1];
+    planes[3] = t[3] - t[1];
+    planes[4] = t[2];
+    planes[5] = t[3] - t[2];
+    auto outside = [&](const Cluster& c) {
+      for (const auto& pl : planes) {
+        // The box corner furthest along the plane normal.
+        const double x = pl.x >= 0 ? c.hi.x : c.lo.x, y = pl.y >= 0 ? c.hi.y : c.lo.y,
+                     z = pl.z >= 0 ? c.hi.z : c.lo.z;
+        if (pl.x * x + pl.y * y + pl.z * z + pl.w < 0) return true;
+      }
+      return false;
+    };
     for (const Range& r : ranges_) {
       if (!(group_mask & (1u << r.group))) continue;
+      draw_first_.clear();
+      draw_count_.clear();
+      for (size_t k = r.first_cluster; k < r.first_cluster + r.cluster_count; ++k) {
+        const Cluster& c = clusters_[k];
+        if (outside(c)) continue;
+        if (!draw_first_.empty() && draw_first_.back() + draw_count_.back() == c.first) {
+          draw_count_.back() += c.count;
+        } else {
+          draw_first_.push_back(c.first);
+          draw_count_.push_back(c.count);
+        }
+      }
+      if (draw_first_.empty()) continue;
       if (cull_groups_ & (1u << r.group)) {
         gl.Enable(GL_CULL_FACE);
       } else {
         gl.Disable(GL_CULL_FACE);
       }
-      gl.DrawArrays(GL_TRIANGLES, r.first, r.count);
+      gl.MultiDrawArrays(GL_TRIANGLES, draw_first_.data(), draw_count_.data(),
+                         GLsizei(draw_first_.size()));
     }
   }
   gl.Disable(GL_SCISSOR_TEST);

@@ -14,10 +14,21 @@ namespace dayflux::gl {
 // bit is set in `cull_groups` are drawn front faces only (the two sides of a double-sided
 // surface are two coincident, oppositely wound triangles: only the one facing the viewer may
 // win), all others both sides (a single-sided wall still occludes from behind).
+//
+// Each triangle belongs to an item (ID written as is; 0 is reserved for "empty") which may be
+// divided into sub-items on a grid: a quad grid (du x dv, sub-item base + i dv + j) or a
+// triangle grid (n x n, sub-item table[base + (i n + j) 2 + down]). `locate` gives each corner's
+// grid coordinates. A render resolves the items whose role bit is in its resolve mask to
+// sub-items (written as sub-item + 1), the others keep their item ID.
 struct ItemGeometry {
   std::vector<glm::dvec3> corners;  // 3 per triangle, world coordinates
-  std::vector<uint32_t> ids;        // per triangle, written as is (0 is reserved for "empty")
+  std::vector<glm::vec2> locate;    // 3 per triangle
+  std::vector<uint32_t> ids;        // per triangle
   std::vector<uint8_t> groups;      // per triangle
+  std::vector<uint32_t> base;       // per triangle
+  std::vector<uint32_t> divisions;  // per triangle: du | dv << 16 (triangle grid: n | n << 16)
+  std::vector<uint8_t> flags;       // per triangle: role (0..15) | 16 for a triangle grid
+  std::vector<uint32_t> table;      // sub-items of triangle grids
   uint32_t cull_groups = 0;
 };
 
@@ -36,7 +47,7 @@ class ItemBufferRenderer {
   // Clears a width x height framebuffer, draws the groups in `group_mask` into each view and
   // reads the IDs back row by row from the bottom (GL order) into `ids`.
   void render(const std::vector<View>& views, int width, int height, uint32_t group_mask,
-              std::vector<uint32_t>& ids);
+              uint32_t resolve_roles, std::vector<uint32_t>& ids);
 
   size_t triangleCount() const { return triangle_count_; }
   Context& context() { return context_; }
@@ -46,15 +57,26 @@ class ItemBufferRenderer {
 
   Context& context_;
   glm::dvec3 origin_;
-  unsigned program_ = 0, vao_ = 0, vbo_ = 0;
-  int view_projection_location_ = -1;
+  unsigned program_ = 0, vao_ = 0, vbo_ = 0, table_buffer_ = 0, table_texture_ = 0;
+  int view_projection_location_ = -1, resolve_location_ = -1, table_location_ = -1;
   unsigned fbo_ = 0, colour_rb_ = 0, depth_rb_ = 0;
   int fb_width_ = 0, fb_height_ = 0;
   struct Range {
     uint8_t group;
     int first, count;  // in vertices
+    size_t first_cluster, cluster_count;
+  };
+  // Runs of consecutive triangles (spatially close: the mesh orders elements by patch) with
+  // their bounds, so each view submits only what can fall inside it. Vertex work dominates on
+  // llvmpipe; a hemicube face sees about a fifth of a room.
+  struct Cluster {
+    int first, count;  // in vertices
+    glm::vec3 lo, hi;  // relative to origin_
   };
   std::vector<Range> ranges_;
+  std::vector<Cluster> clusters_;
+  std::vector<GLint> draw_first_;
+  std::vector<GLsizei> draw_count_;
   uint32_t cull_groups_ = 0;
   size_t triangle_count_ = 0;
 };

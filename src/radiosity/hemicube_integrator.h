@@ -7,14 +7,13 @@
 // cells, so a hemicube still hands out exactly what it covers (energy is conserved) while the
 // share of each small element follows the smooth analytic value.
 #include <cstdint>
-#include <functional>
 #include <vector>
 
 #include <glm/glm.hpp>
 
 #include "core/math.h"
 #include "radiosity/hemicube.h"
-#include "scene/mesh.h"
+#include "radiosity/item_scene.h"
 
 namespace dayflux {
 
@@ -31,17 +30,17 @@ struct HemicubeShare {
 
 class HemicubeIntegrator {
  public:
-  HemicubeIntegrator(const HemicubeLayout& layout, const Mesh& mesh, HybridOptions hybrid);
+  HemicubeIntegrator(const HemicubeLayout& layout, const ItemScene& items, HybridOptions hybrid);
 
   // `ids`: the hemicube's item buffer rendered at `eye` with axes `frame`.
-  // `accepts(j)`: element j can receive (its role is wanted); elements seen from behind never
-  //   receive (the back of a single-sided surface absorbs).
+  // `accepts`: the roles that can receive; elements seen from behind never receive (the back of
+  //   a single-sided surface absorbs), proxies never do.
   // `weights`: per-cell RGB weight (flux or luminance per unit delta form factor), or nullptr for
   //   weight 1 in every cell.
   // Returns the shares; `empty` receives the weighted sum over cells where nothing was drawn.
   const std::vector<HemicubeShare>& integrate(const std::vector<uint32_t>& ids,
                                               const glm::dvec3& eye, const Frame& frame,
-                                              const std::function<bool(uint32_t)>& accepts,
+                                              RoleMask accepts,
                                               const std::vector<glm::dvec3>* weights,
                                               glm::dvec3* empty = nullptr);
 
@@ -53,6 +52,7 @@ class HemicubeIntegrator {
                   double distance, uint32_t element, int cell) const;
 
   const HemicubeLayout& layout_;
+  const ItemScene& items_;
   const Mesh& mesh_;
   HybridOptions hybrid_;
   std::vector<uint32_t> cells_;      // per element: cells covered in this hemicube

@@ -1,7 +1,11 @@
 #pragma once
-// The mesh as the GL layer sees it: each element one triangle in ID element + 1, grouped by role
-// (and by whether it is one face of a double-sided pair, which must be culled), so a pass can
-// draw any subset of roles.
+// The mesh as the item buffers see it. The GL layer draws patches, not elements: each patch is
+// one or two triangles in ID E + 1 + p (E elements, p the patch index). After read-back, a cell
+// showing a patch whose role the pass wants at element level is resolved to the element the
+// cell's ray meets on that patch (Mesh::elementAt: exact, since the elements partition the
+// patch on a grid), and then holds ID e + 1. So what a pass draws costs per patch, not per
+// element, while every consumer still sees element IDs: llvmpipe's time goes with triangles,
+// and an office has a hundred times more elements than patches.
 #include <memory>
 #include <vector>
 
@@ -11,30 +15,49 @@
 
 namespace dayflux {
 
-// Bit masks of roles, for "which elements does this pass draw / receive".
 using RoleMask = uint32_t;
 inline constexpr RoleMask roleBit(Role r) { return 1u << uint32_t(r); }
 inline constexpr RoleMask kAllRoles = 0xF;
 
+// What a pass draws: roles resolved to elements, and roles drawn only as occluders (their cells
+// keep the patch ID).
+struct DrawSet {
+  RoleMask elements = kAllRoles;
+  RoleMask proxies = 0;
+};
+
+// Plane of any item (element or patch): enough for the hybrid step's depth tests.
+struct ItemPlane {
+  glm::dvec3 point{0};
+  glm::dvec3 normal{0, 1, 0};
+};
+
 class ItemScene {
  public:
-  ItemScene(gl::Context& context, const Mesh& mesh);
+  ItemScene(gl::Context& context, const Scene& scene, const Mesh& mesh);
 
-  // Item buffer of a hemicube at `eye` (local axes `frame`), drawing the roles in `draw`.
   void renderHemicube(const HemicubeLayout& layout, const glm::dvec3& eye, const Frame& frame,
-                      RoleMask draw, std::vector<uint32_t>& ids);
-  // Item buffer of a parallel projection looking along `forward`, covering [u0,u1]x[v0,v1] of
-  // the plane spanned by right/up through `origin` (eye plane), depth range [0, depth].
+                      DrawSet draw, std::vector<uint32_t>& ids);
+  // Parallel projection looking along `forward` from the plane through `origin` spanned by
+  // right/up, covering [u0,u1]x[v0,v1] of it and depths [0, depth].
   void renderParallel(const glm::dvec3& origin, const glm::dvec3& right, const glm::dvec3& up,
                       const glm::dvec3& forward, double u0, double u1, double v0, double v1,
-                      double depth, int width, int height, RoleMask draw,
+                      double depth, int width, int height, DrawSet draw,
                       std::vector<uint32_t>& ids);
 
   const Mesh& mesh() const { return mesh_; }
+  size_t elementCount() const { return mesh_.elements.size(); }
+  bool isElement(uint32_t id) const { return id >= 1 && id <= element_count_; }
+  bool isPatch(uint32_t id) const { return id > element_count_ && id <= element_count_ + patch_count_; }
+  uint32_t patchOf(uint32_t id) const { return id - 1 - element_count_; }
+  const ItemPlane& plane(uint32_t id) const { return planes_[id - 1]; }
+  // Role of any item.
+  Role roleOf(uint32_t id) const;
   gl::ItemBufferRenderer& renderer() { return *renderer_; }
-  // Distance the eye of a hemicube is lifted off its surface: enough that the surface's own
-  // plane falls below the horizon despite float rounding of the vertices, too little to
-  // matter for any form factor.
+
+  // How far a hemicube's eye is lifted off its surface: enough that the surface's own plane
+  // falls below the horizon despite float rounding of the vertices, too little to matter for
+  // any form factor.
   double eyeOffset() const { return eye_offset_; }
   double nearPlane() const { return near_; }
   double extent() const { return extent_; }
@@ -42,9 +65,11 @@ class ItemScene {
   glm::dvec3 boundsHigh() const { return hi_; }
 
  private:
-  static uint32_t groupMask(RoleMask roles);
+  static uint32_t groupMask(DrawSet draw);
   const Mesh& mesh_;
+  size_t element_count_, patch_count_;
   std::unique_ptr<gl::ItemBufferRenderer> renderer_;
+  std::vector<ItemPlane> planes_;
   glm::dvec3 lo_{0}, hi_{0};
   double extent_ = 1, eye_offset_ = 1e-5, near_ = 1e-4;
 };

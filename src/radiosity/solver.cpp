@@ -6,20 +6,23 @@
 
 namespace dayflux {
 
-RadiositySolver::RadiositySolver(ItemScene& scene, RoleMask receivers,
+RadiositySolver::RadiositySolver(ItemScene& scene, RoleMask receivers, DrawSet draw,
                                  const SolverOptions& options, Progress* progress)
     : scene_(scene),
       elements_(scene.mesh().elements),
       patches_(scene.mesh().patches),
       receivers_(receivers),
+      draw_(draw),
       options_(options),
       progress_(progress),
       layout_(options.hemicube),
-      integrator_(layout_, scene.mesh(), options.hybrid),
+      integrator_(layout_, scene, options.hybrid),
       incident_(elements_.size(), glm::dvec3(0)),
       unshot_(elements_.size(), glm::dvec3(0)),
       emitted_(elements_.size(), glm::dvec3(0)),
-      emitter_patch_(patches_.size(), 0) {}
+      patch_unshot_(patches_.size(), 0.0),
+      rows_(patches_.size()),
+      row_kept_(patches_.size(), 0) {}
 
 void RadiositySolver::addEmission() {
   for (uint32_t j = 0; j < elements_.size(); ++j) {
@@ -28,14 +31,20 @@ void RadiositySolver::addEmission() {
     const glm::dvec3 flux = e.exitance_emitted * e.area;
     emitted_[j] += flux;
     unshot_[j] += flux;
+    patch_unshot_[e.patch] += photopic(flux);
     injected_ += flux;
-    emitter_patch_[e.patch] = 1;
   }
 }
 
-void RadiositySolver::addIncident(uint32_t j, const glm::dvec3& flux) {
+void RadiositySolver::receive(uint32_t j, const glm::dvec3& flux) {
   incident_[j] += flux;
-  unshot_[j] += elements_[j].reflectance * flux;
+  const glm::dvec3 reflected = elements_[j].reflectance * flux;
+  unshot_[j] += reflected;
+  patch_unshot_[elements_[j].patch] += photopic(reflected);
+}
+
+void RadiositySolver::addIncident(uint32_t j, const glm::dvec3& flux) {
+  receive(j, flux);
   injected_ += flux;
 }
 
@@ -44,27 +53,55 @@ glm::dvec3 RadiositySolver::exitance(uint32_t j) const {
   return (emitted_[j] + e.reflectance * incident_[j]) / e.area;
 }
 
-void RadiositySolver::deliver(const std::vector<HemicubeShare>& shares,
-                              const glm::dvec3& flux_per_unit, bool directional,
-                              const glm::dvec3& total) {
-  glm::dvec3 delivered(0);
-  for (const HemicubeShare& s : shares) {
-    const glm::dvec3 flux = directional ? s.value : s.value * flux_per_unit;
-    incident_[s.element] += flux;
-    unshot_[s.element] += elements_[s.element].reflectance * flux;
-    delivered += flux;
-  }
-  escaped_ += total - delivered;
+void RadiositySolver::render(const glm::dvec3& eye_on_surface, const glm::dvec3& normal,
+                             glm::dvec3& eye, Frame& frame) {
+  frame = Frame::fromNormal(normal);
+  eye = eye_on_surface + scene_.eyeOffset() * frame.n;
+  scene_.renderHemicube(layout_, eye, frame, draw_, ids_);
+  ++stats_.hemicubes;
 }
 
-void RadiositySolver::shoot(const glm::dvec3& eye_on_surface, const glm::dvec3& normal,
-                            const glm::dvec3& flux) {
-  const Frame frame = Frame::fromNormal(normal);
-  const glm::dvec3 eye = eye_on_surface + scene_.eyeOffset() * frame.n;
-  scene_.renderHemicube(layout_, eye, frame, kAllRoles, ids_);
-  const auto& shares = integrator_.integrate(
-      ids_, eye, frame, [this](uint32_t j) { return receives(j); }, nullptr);
-  deliver(shares, flux, false, flux);
+void RadiositySolver::shootPatch(uint32_t p) {
+  const Patch& patch = patches_[p];
+  glm::dvec3 flux(0);
+  for (uint32_t j = patch.first_element; j < patch.first_element + patch.element_count; ++j) {
+    flux += unshot_[j];
+    unshot_[j] = glm::dvec3(0);
+  }
+  patch_unshot_[p] = 0;
+  if (photopic(flux) <= 0) return;
+  if (!row_kept_[p]) {
+    glm::dvec3 eye;
+    Frame frame;
+    render(patch.centroid, patch.normal, eye, frame);
+    const auto& shares = integrator_.integrate(ids_, eye, frame, receivers_, nullptr);
+    std::vector<RowEntry> row;
+    row.reserve(shares.size());
+    for (const HemicubeShare& s : shares) row.push_back({s.element, float(s.value.x)});
+    const size_t bytes = row.size() * sizeof(RowEntry);
+    if (row_bytes_ + bytes <= options_.row_cache_bytes) {
+      rows_[p] = std::move(row);
+      row_kept_[p] = 1;
+      row_bytes_ += bytes;
+    } else {
+      glm::dvec3 delivered(0);
+      for (const RowEntry& r : row) {
+        const glm::dvec3 f = double(r.factor) * flux;
+        receive(r.element, f);
+        delivered += f;
+      }
+      escaped_ += flux - delivered;
+      ++stats_.shots;
+      return;
+    }
+  }
+  glm::dvec3 delivered(0);
+  for (const RowEntry& r : rows_[p]) {
+    const glm::dvec3 f = double(r.factor) * flux;
+    receive(r.element, f);
+    delivered += f;
+  }
+  escaped_ += flux - delivered;
   ++stats_.shots;
 }
 
@@ -72,93 +109,69 @@ void RadiositySolver::shootDirectional(const glm::dvec3& eye_on_surface, const F
                                        const std::vector<glm::dvec3>& weights) {
   DAYFLUX_CHECK_EQ(weights.size(), layout_.cellCount());
   const glm::dvec3 eye = eye_on_surface + scene_.eyeOffset() * frame.n;
-  scene_.renderHemicube(layout_, eye, frame, kAllRoles, ids_);
+  scene_.renderHemicube(layout_, eye, frame, draw_, ids_);
+  ++stats_.hemicubes;
   glm::dvec3 total(0);
   for (size_t c = 0; c < weights.size(); ++c) total += weights[c] * layout_.deltaFormFactor(c);
   injected_ += total;
-  const auto& shares = integrator_.integrate(
-      ids_, eye, frame, [this](uint32_t j) { return receives(j); }, &weights);
-  deliver(shares, glm::dvec3(1), true, total);
+  glm::dvec3 delivered(0);
+  for (const HemicubeShare& s : integrator_.integrate(ids_, eye, frame, receivers_, &weights)) {
+    receive(s.element, s.value);
+    delivered += s.value;
+  }
+  escaped_ += total - delivered;
   ++stats_.shots;
 }
 
 std::vector<HemicubeShare> RadiositySolver::formFactorsFrom(const glm::dvec3& eye_on_surface,
                                                             const Frame& frame) {
   const glm::dvec3 eye = eye_on_surface + scene_.eyeOffset() * frame.n;
-  scene_.renderHemicube(layout_, eye, frame, kAllRoles, ids_);
-  return integrator_.integrate(ids_, eye, frame, [this](uint32_t j) { return receives(j); },
-                               nullptr);
+  scene_.renderHemicube(layout_, eye, frame, draw_, ids_);
+  return integrator_.integrate(ids_, eye, frame, receivers_, nullptr);
+}
+
+bool RadiositySolver::step() {
+  uint32_t best = 0;
+  double best_flux = 0;
+  for (uint32_t p = 0; p < patches_.size(); ++p) {
+    if (patch_unshot_[p] > best_flux) {
+      best_flux = patch_unshot_[p];
+      best = p;
+    }
+  }
+  if (best_flux <= 0) return false;
+  shootPatch(best);
+  return true;
 }
 
 SolverStats RadiositySolver::solve() {
   Stopwatch clock;
   const double injected = photopic(injected_);
-  // The shooters are patches: their unshot flux is the sum of their elements'.
-  std::vector<double> patch_unshot(patches_.size(), 0.0);
-  double unshot_total = 0;
-  for (uint32_t p = 0; p < patches_.size(); ++p) {
-    const Patch& patch = patches_[p];
-    for (uint32_t j = patch.first_element; j < patch.first_element + patch.element_count; ++j) {
-      patch_unshot[p] += photopic(unshot_[j]);
-    }
-    unshot_total += patch_unshot[p];
-  }
+  auto unshotTotal = [&] {
+    // Summed afresh, not kept as a running total, so rounding never accumulates into the
+    // stopping test.
+    double u = 0;
+    for (double p : patch_unshot_) u += p;
+    return u;
+  };
+  double unshot = unshotTotal();
   const double target = options_.tolerance * injected;
-  const double start = std::max(unshot_total, 1e-300);
+  const double start = std::max(unshot, 1e-300);
   if (progress_) progress_->begin("interreflection", 1.0);
-  size_t shots = 0;
-  while (unshot_total > target && shots < options_.max_shots) {
-    uint32_t best = 0;
-    double best_flux = -1;
-    for (uint32_t p = 0; p < patches_.size(); ++p) {
-      if (patch_unshot[p] > best_flux) {
-        best_flux = patch_unshot[p];
-        best = p;
-      }
-    }
-    if (best_flux <= 0) break;
-    const Patch& patch = patches_[best];
-    const uint32_t first = patch.first_element, last = first + patch.element_count;
-    if (emitter_patch_[best]) {
-      // First shot of a light source: element by element.
-      emitter_patch_[best] = 0;
-      for (uint32_t j = first; j < last; ++j) {
-        const glm::dvec3 flux = unshot_[j];
-        if (photopic(flux) <= 0) continue;
-        unshot_[j] = glm::dvec3(0);
-        shoot(elements_[j].centroid, elements_[j].normal, flux);
-        ++shots;
-      }
-    } else {
-      glm::dvec3 flux(0);
-      for (uint32_t j = first; j < last; ++j) {
-        flux += unshot_[j];
-        unshot_[j] = glm::dvec3(0);
-      }
-      shoot(patch.centroid, patch.normal, flux);
-      ++shots;
-    }
-    // Shooting changes the unshot flux of whatever received: recount the totals. A full pass
-    // is cheap next to a hemicube and keeps the bookkeeping exact.
-    unshot_total = 0;
-    for (uint32_t p = 0; p < patches_.size(); ++p) {
-      const Patch& q = patches_[p];
-      double u = 0;
-      for (uint32_t j = q.first_element; j < q.first_element + q.element_count; ++j) {
-        u += photopic(unshot_[j]);
-      }
-      patch_unshot[p] = u;
-      unshot_total += u;
-    }
+  const size_t first_shot = stats_.shots;
+  while (unshot > target && stats_.shots - first_shot < options_.max_shots) {
+    if (!step()) break;
+    unshot = unshotTotal();
     if (progress_ && target > 0) {
       // Unshot flux falls roughly geometrically: progress on a log scale.
-      progress_->update(std::log(start / std::max(unshot_total, 1e-300)) /
-                        std::log(start / target));
+      progress_->update(std::log(start / std::max(unshot, 1e-300)) / std::log(start / target));
     }
   }
-  stats_.converged = unshot_total <= target;
-  stats_.injected = photopic(injected_);
-  stats_.unshot = unshot_total;
+  double exact_unshot = 0;
+  for (const auto& u : unshot_) exact_unshot += photopic(u);
+  stats_.converged = exact_unshot <= target * (1 + 1e-9);
+  stats_.injected = injected;
+  stats_.unshot = exact_unshot;
   stats_.escaped = photopic(escaped_);
   double absorbed = 0;
   for (uint32_t j = 0; j < elements_.size(); ++j) {
@@ -167,9 +180,9 @@ SolverStats RadiositySolver::solve() {
   stats_.absorbed = absorbed;
   stats_.seconds = clock.seconds();
   if (progress_) {
-    char note[128];
-    std::snprintf(note, sizeof note, "%zu shots, %.2f %% unshot", stats_.shots,
-                  injected > 0 ? 100 * unshot_total / injected : 0.0);
+    char note[160];
+    std::snprintf(note, sizeof note, "%zu shots, %zu hemicubes, %.2f %% unshot", stats_.shots,
+                  stats_.hemicubes, injected > 0 ? 100 * exact_unshot / injected : 0.0);
     progress_->end(note);
   }
   return stats_;

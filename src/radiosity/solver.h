@@ -1,9 +1,10 @@
 #pragma once
-// Progressive-refinement (shooting) radiosity in RGB: the element group with the most unshot
-// flux shoots it through a hemicube item buffer to every element it sees, until what is left
-// unshot falls below a tolerance of the flux put in. Light sources (luminous elements) shoot
-// element by element the first time, so the direct light near them is right; reflected light
-// is shot patch by patch (a few elements together), which is where the time goes.
+// Progressive-refinement (shooting) radiosity in RGB: the patch with the most unshot flux
+// shoots it through a hemicube item buffer to every element it sees, until what is left unshot
+// falls below a tolerance of the flux put in. Light sources are meshed into small patches (see
+// mesh.h), so their direct light is right near them. A patch shoots many times in a solve but always along the same form factors, so the
+// row its hemicube gave is kept (within a memory budget) and later shots reuse it instead of
+// drawing the scene again: the item buffers are drawn once per patch.
 #include <cstdint>
 #include <vector>
 
@@ -18,12 +19,14 @@ namespace dayflux {
 struct SolverOptions {
   int hemicube = 256;          // full-face resolution of the shooting hemicubes
   double tolerance = 0.01;     // stop when unshot flux <= tolerance * flux put in
-  size_t max_shots = 1'000'000;
+  size_t max_shots = 10'000'000;
+  size_t row_cache_bytes = size_t(2) << 30;  // memory for kept form-factor rows
   HybridOptions hybrid;
 };
 
 struct SolverStats {
-  size_t shots = 0;        // hemicubes shot
+  size_t shots = 0;        // shots taken (each patch or source shooting once)
+  size_t hemicubes = 0;    // hemicube item buffers drawn for them
   double injected = 0;     // photopic lm put in: emission plus flux delivered from outside
   double absorbed = 0;     // photopic lm absorbed by receivers
   double unshot = 0;       // photopic lm reflected but not yet shot (the residual)
@@ -36,7 +39,9 @@ struct SolverStats {
 // received and has still to shoot.
 class RadiositySolver {
  public:
-  RadiositySolver(ItemScene& scene, RoleMask receivers, const SolverOptions& options,
+  // `draw`: what the shooting hemicubes draw (receivers as elements, the rest as proxies or
+  // elements: whatever occludes).
+  RadiositySolver(ItemScene& scene, RoleMask receivers, DrawSet draw, const SolverOptions& options,
                   Progress* progress = nullptr);
 
   // Luminous elements among the receivers: their emitted flux becomes unshot flux.
@@ -59,29 +64,44 @@ class RadiositySolver {
   // Irradiance (lm/m2) of element j.
   glm::dvec3 irradiance(uint32_t j) const { return incident_[j] / elements_[j].area; }
   const SolverStats& stats() const { return stats_; }
+  // Photopic lm put in so far (emission plus flux delivered from outside).
+  double injectedFlux() const { return photopic(injected_); }
   const HemicubeLayout& layout() const { return layout_; }
-  HemicubeIntegrator& integrator() { return integrator_; }
 
-  // Form factors from patch/element j's hemicube as the solver would use them (for the tests
-  // and the viewer's teaching mode): element -> form factor.
+  // Form factors from a point on a surface (lifted off it like a shooter) to every receiving
+  // element, as the solver uses them (tests, the viewer's teaching mode).
   std::vector<HemicubeShare> formFactorsFrom(const glm::dvec3& eye, const Frame& frame);
+  // Takes a single shot (the patch with the most unshot flux); false when nothing is left.
+  // The viewer steps the solve with it.
+  bool step();
 
  private:
-  void shoot(const glm::dvec3& eye, const glm::dvec3& normal, const glm::dvec3& flux);
-  void deliver(const std::vector<HemicubeShare>& shares, const glm::dvec3& flux_per_unit,
-               bool directional, const glm::dvec3& total);
+  struct RowEntry {
+    uint32_t element;
+    float factor;
+  };
+  void beginSolve();
+  void shootPatch(uint32_t p);
+  void render(const glm::dvec3& eye_on_surface, const glm::dvec3& normal, glm::dvec3& eye,
+              Frame& frame);
+  void receive(uint32_t j, const glm::dvec3& flux);
 
   ItemScene& scene_;
   const std::vector<Element>& elements_;
   const std::vector<Patch>& patches_;
   RoleMask receivers_;
+  DrawSet draw_;
   SolverOptions options_;
   Progress* progress_;
   HemicubeLayout layout_;
   HemicubeIntegrator integrator_;
   std::vector<uint32_t> ids_;
   std::vector<glm::dvec3> incident_, unshot_, emitted_;
-  std::vector<uint8_t> emitter_patch_;  // patch still holds first-shot emission
+  std::vector<double> patch_unshot_;    // photopic, kept up to date as flux arrives
+  std::vector<std::vector<RowEntry>> rows_;  // kept form-factor rows by patch
+  std::vector<uint8_t> row_kept_;
+  size_t row_bytes_ = 0;
+  bool solving_ = false;
   glm::dvec3 injected_{0}, escaped_{0};
   SolverStats stats_;
 };

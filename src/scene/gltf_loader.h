@@ -17,6 +17,14 @@ struct LoadOptions {
 // accessors or buffer views pointing outside their data, wrong accessor types, indices out of
 // range, NaN or infinite positions, an unknown extras.dayflux.role, an empty scene (no
 // triangles). Non-triangle primitives and degenerate triangles are skipped with a warning.
+//
+// What the caller sees beyond INTERFACE.md (the reasons are in gltf_loader.cpp):
+//  - The nodes loaded are those of `scene`, else scenes[0], else every root node.
+//  - Only what those nodes reach is read and validated. Scene::materials holds the materials
+//    used, in order of first use, among them made-up ones (the default grey for primitives
+//    without a material, a default-glass copy of a material used by a `window` without
+//    KHR_materials_transmission). It is not indexed like the glTF's materials array.
+//  - Scene::warnings: one line each, without the file name (that is Scene::file).
 Scene loadGltf(const std::string& path, const LoadOptions& options = {});
 
 }  // namespace dayflux

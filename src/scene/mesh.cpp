@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <unordered_map>
 
 #include "core/error.h"
@@ -15,50 +16,334 @@ size_t Mesh::count(Role r) const {
   return n;
 }
 
-namespace {
-
-double longestEdge(const Triangle& t) {
-  return std::max({glm::length(t.p[1] - t.p[0]), glm::length(t.p[2] - t.p[1]),
-                   glm::length(t.p[0] - t.p[2])});
+uint32_t Mesh::elementAt(uint32_t p, const glm::dvec3& q) const {
+  const Patch& patch = patches[p];
+  if (patch.element_count == 1) return patch.first_element;
+  // Solve q - origin = a u + b v in the plane (least squares through the 2x2 normal equations).
+  const glm::dvec3 d = q - patch.origin;
+  const double uu = glm::dot(patch.axis_u, patch.axis_u), uv = glm::dot(patch.axis_u, patch.axis_v),
+               vv = glm::dot(patch.axis_v, patch.axis_v);
+  const double du = glm::dot(d, patch.axis_u), dv = glm::dot(d, patch.axis_v);
+  const double det = uu * vv - uv * uv;
+  const double a = (du * vv - dv * uv) / det, b = (dv * uu - du * uv) / det;
+  if (patch.quad) {
+    const int i = std::clamp(int(std::floor(a * patch.div_u)), 0, patch.div_u - 1);
+    const int j = std::clamp(int(std::floor(b * patch.div_v)), 0, patch.div_v - 1);
+    return patch.first_element + uint32_t(i * patch.div_v + j);
+  }
+  const int n = patch.div_u;
+  const double fa = std::clamp(a * n, 0.0, double(n)), fb = std::clamp(b * n, 0.0, double(n));
+  int i = std::min(int(fa), n - 1), j = std::min(int(fb), n - 1);
+  bool down = (fa - i) + (fb - j) > 1;
+  if (i + j > n - 1) {
+    // Beyond the hypotenuse (rounding): the nearest up triangle on it.
+    j = std::max(0, n - 1 - i);
+    down = false;
+  } else if (i + j == n - 1) {
+    down = false;
+  }
+  const uint32_t e = triangle_tables[patch.table + size_t(i * n + j) * 2 + (down ? 1 : 0)];
+  // The table holds the parent's elements; a point that strayed out of this patch (edges,
+  // rounding) still lands on an element of the same plane, which is what the cell sees.
+  return e;
 }
 
-double surfaceArea(const Triangle& t) {
+namespace {
+
+double triangleArea(const Triangle& t) {
   return 0.5 * glm::length(glm::cross(t.p[1] - t.p[0], t.p[2] - t.p[0]));
 }
 
-// Vertices of one surface side are shared when they coincide (to 1e-7 m); keyed by the
-// position rounded to that grid.
-struct VertexKey {
+// Positions are compared after rounding to 1e-7 m: what glTF writers share by index arrives
+// here bit-identical, and rounding also joins what was written twice.
+struct PointKey {
   int64_t x, y, z;
-  bool operator==(const VertexKey&) const = default;
+  bool operator==(const PointKey&) const = default;
+  bool operator<(const PointKey& o) const { return std::tie(x, y, z) < std::tie(o.x, o.y, o.z); }
 };
-struct VertexKeyHash {
-  size_t operator()(const VertexKey& k) const {
+struct PointKeyHash {
+  size_t operator()(const PointKey& k) const {
     return size_t(k.x * 73856093) ^ size_t(k.y * 19349663) ^ size_t(k.z * 83492791);
   }
 };
+PointKey keyOf(const glm::dvec3& p) {
+  return {int64_t(std::llround(p.x * 1e7)), int64_t(std::llround(p.y * 1e7)),
+          int64_t(std::llround(p.z * 1e7))};
+}
 
+// Shared display vertices of one side of one surface, per plane: a vertex is shared only between
+// elements of nearly the same plane, so a bent surface (a barrel vault) keeps its facets.
 class SurfaceVertices {
  public:
-  SurfaceVertices(Mesh& mesh, const glm::dvec3& normal) : mesh_(mesh), normal_(normal) {}
-  uint32_t get(const glm::dvec3& p) {
-    const VertexKey key{int64_t(std::llround(p.x * 1e7)), int64_t(std::llround(p.y * 1e7)),
-                        int64_t(std::llround(p.z * 1e7))};
-    auto [it, inserted] = index_.try_emplace(key, uint32_t(mesh_.vertices.size()));
+  explicit SurfaceVertices(Mesh& mesh) : mesh_(mesh) {}
+  uint32_t get(const glm::dvec3& p, const glm::dvec3& n) {
+    const int64_t plane = (int64_t(std::llround(n.x * 100)) * 1000 + int64_t(std::llround(n.y * 100))) *
+                              1000 + int64_t(std::llround(n.z * 100));
+    auto& index = planes_[plane];
+    auto [it, inserted] = index.try_emplace(keyOf(p), uint32_t(mesh_.vertices.size()));
     if (inserted) {
       mesh_.vertices.push_back(p);
-      mesh_.vertex_normals.push_back(normal_);
+      mesh_.vertex_normals.push_back(n);
     }
     return it->second;
   }
-  // A surface may bend (a barrel vault): a vertex is shared only between triangles of nearly
-  // the same plane, so each plane gets its own map.
-  void setNormal(const glm::dvec3& n) { normal_ = n; }
 
  private:
   Mesh& mesh_;
-  glm::dvec3 normal_;
-  std::unordered_map<VertexKey, uint32_t, VertexKeyHash> index_;
+  std::map<int64_t, std::unordered_map<PointKey, uint32_t, PointKeyHash>> planes_;
+};
+
+// A parallelogram o, o + u, o + u + v, o + v (front u x v), or a triangle p0 p1 p2.
+struct Piece {
+  bool quad = false;
+  glm::dvec3 o{0}, u{0}, v{0};  // quad
+  Triangle tri;                 // triangle
+};
+
+// Pairs each triangle with a neighbour across an edge when the two make a parallelogram in one
+// plane; what is left stays a triangle.
+std::vector<Piece> pieces(const std::vector<Triangle>& triangles) {
+  std::vector<Piece> out;
+  std::vector<bool> used(triangles.size(), false);
+  std::map<std::pair<PointKey, PointKey>, size_t> edges;  // directed edge -> triangle
+  for (size_t t = 0; t < triangles.size(); ++t) {
+    for (int k = 0; k < 3; ++k) {
+      edges.emplace(std::make_pair(keyOf(triangles[t].p[k]), keyOf(triangles[t].p[(k + 1) % 3])), t);
+    }
+  }
+  auto normalOf = [](const Triangle& t) {
+    return glm::normalize(glm::cross(t.p[1] - t.p[0], t.p[2] - t.p[0]));
+  };
+  for (size_t t = 0; t < triangles.size(); ++t) {
+    if (used[t]) continue;
+    const Triangle& a = triangles[t];
+    bool paired = false;
+    for (int k = 0; k < 3 && !paired; ++k) {
+      // Edge s -> e of a; a neighbour wound the same way has it as e -> s.
+      const glm::dvec3 s = a.p[k], e = a.p[(k + 1) % 3], x = a.p[(k + 2) % 3];
+      const auto it = edges.find(std::make_pair(keyOf(e), keyOf(s)));
+      if (it == edges.end() || it->second == t || used[it->second]) continue;
+      const Triangle& b = triangles[it->second];
+      glm::dvec3 y{0};
+      for (const auto& p : b.p) {
+        if (!(keyOf(p) == keyOf(s)) && !(keyOf(p) == keyOf(e))) y = p;
+      }
+      if (glm::dot(normalOf(a), normalOf(b)) < 1 - 1e-9) continue;
+      // Parallelogram: the corners opposite the shared diagonal are symmetric about its middle.
+      const double scale = glm::length(e - s) + glm::length(y - x);
+      if (glm::length((x + y) - (s + e)) > 1e-9 * scale) continue;
+      // a = (x, s, e) counter-clockwise, so the quad is x, s, y, e.
+      Piece q;
+      q.quad = true;
+      q.o = x;
+      q.u = s - x;
+      q.v = e - x;
+      out.push_back(q);
+      used[t] = used[it->second] = true;
+      paired = true;
+    }
+    if (!paired) {
+      Piece p;
+      p.tri = a;
+      out.push_back(p);
+      used[t] = true;
+    }
+  }
+  return out;
+}
+
+struct Divisions {
+  int patches, per_patch;
+  int total() const { return patches * per_patch; }
+};
+Divisions divide(double length, double patch_size, double element_size) {
+  const int p = std::max(1, int(std::ceil(length / patch_size - 1e-9)));
+  const int k = std::max(1, int(std::ceil(length / p / element_size - 1e-9)));
+  return {p, k};
+}
+
+class Mesher {
+ public:
+  Mesher(const Scene& scene, Mesh& mesh, size_t max_elements)
+      : scene_(scene), mesh_(mesh), max_elements_(max_elements) {}
+
+  void surface(uint32_t si, double size, double psize, bool back) {
+    const Surface& s = scene_.surfaces[si];
+    std::vector<Triangle> tris = s.triangles;
+    if (back) {
+      for (auto& t : tris) std::swap(t.p[1], t.p[2]);
+    }
+    SurfaceVertices verts(mesh_);
+    for (const Piece& piece : pieces(tris)) {
+      if (piece.quad) {
+        quad(si, piece, size, psize, back, verts);
+      } else {
+        triangle(si, piece.tri, size, psize, back, verts);
+      }
+    }
+  }
+
+ private:
+  void checkBudget(const Surface& s, size_t more) {
+    if (mesh_.elements.size() + more > max_elements_) {
+      throw InputError(scene_.file, s.name,
+                       "meshing would make more than " + std::to_string(max_elements_) +
+                           " elements; use a larger --element-size");
+    }
+  }
+
+  Element base(uint32_t si, bool back, uint32_t patch) const {
+    const Surface& s = scene_.surfaces[si];
+    const Material& m = scene_.materials.at(size_t(s.material));
+    Element e;
+    e.reflectance = isTransition(s.role) ? glm::dvec3(0) : m.reflectance;
+    e.exitance_emitted = isTransition(s.role) ? glm::dvec3(0) : kPiValue * m.luminance;
+    e.role = s.role;
+    e.two_sided = m.double_sided && !isTransition(s.role);
+    e.back_side = back;
+    e.surface = si;
+    e.patch = patch;
+    return e;
+  }
+
+  void quad(uint32_t si, const Piece& q, double size, double psize, bool back,
+            SurfaceVertices& verts) {
+    const Divisions du = divide(glm::length(q.u), psize, size);
+    const Divisions dv = divide(glm::length(q.v), psize, size);
+    const int nu = du.total(), nv = dv.total();
+    checkBudget(scene_.surfaces[si], size_t(nu) * nv);
+    const glm::dvec3 n = glm::normalize(glm::cross(q.u, q.v));
+    const uint32_t first_patch = uint32_t(mesh_.patches.size());
+    mesh_.patches.resize(first_patch + size_t(du.patches) * dv.patches);
+    for (int pi = 0; pi < du.patches; ++pi) {
+      for (int pj = 0; pj < dv.patches; ++pj) {
+        Patch& p = mesh_.patches[first_patch + size_t(pi * dv.patches + pj)];
+        p.quad = true;
+        p.axis_u = q.u / double(du.patches);
+        p.axis_v = q.v / double(dv.patches);
+        p.origin = q.o + p.axis_u * double(pi) + p.axis_v * double(pj);
+        p.corner[0] = p.origin;
+        p.corner[1] = p.origin + p.axis_u;
+        p.corner[2] = p.origin + p.axis_u + p.axis_v;
+        p.corner[3] = p.origin + p.axis_v;
+        p.div_u = du.per_patch;
+        p.div_v = dv.per_patch;
+      }
+    }
+    std::vector<uint32_t> grid(size_t(nu + 1) * (nv + 1));
+    for (int i = 0; i <= nu; ++i) {
+      for (int j = 0; j <= nv; ++j) {
+        grid[size_t(i) * (nv + 1) + j] =
+            verts.get(q.o + q.u * (double(i) / nu) + q.v * (double(j) / nv), n);
+      }
+    }
+    const double area = glm::length(glm::cross(q.u, q.v)) / (double(nu) * nv);
+    for (int i = 0; i < nu; ++i) {
+      for (int j = 0; j < nv; ++j) {
+        Element e = base(si, back, first_patch + uint32_t((i / du.per_patch) * dv.patches +
+                                                          j / dv.per_patch));
+        e.corners = 4;
+        e.vertex[0] = grid[size_t(i) * (nv + 1) + j];
+        e.vertex[1] = grid[size_t(i + 1) * (nv + 1) + j];
+        e.vertex[2] = grid[size_t(i + 1) * (nv + 1) + j + 1];
+        e.vertex[3] = grid[size_t(i) * (nv + 1) + j + 1];
+        e.centroid = q.o + q.u * ((i + 0.5) / nu) + q.v * ((j + 0.5) / nv);
+        e.normal = n;
+        e.area = area;
+        mesh_.elements.push_back(e);
+      }
+    }
+  }
+
+  void triangle(uint32_t si, const Triangle& t, double size, double psize, bool back,
+                SurfaceVertices& verts) {
+    const double edge = std::max({glm::length(t.p[1] - t.p[0]), glm::length(t.p[2] - t.p[1]),
+                                  glm::length(t.p[0] - t.p[2])});
+    const Divisions d = divide(edge, psize, size);
+    const int m = d.patches, k = d.per_patch, n = d.total();
+    checkBudget(scene_.surfaces[si], size_t(n) * n);
+    const glm::dvec3 normal = glm::normalize(glm::cross(t.p[1] - t.p[0], t.p[2] - t.p[0]));
+    // Up patches (I + J <= m - 1) first, then down patches, row by row.
+    const uint32_t first_patch = uint32_t(mesh_.patches.size());
+    mesh_.patches.resize(first_patch + size_t(m) * m);
+    const uint32_t table = uint32_t(mesh_.triangle_tables.size());
+    mesh_.triangle_tables.resize(table + size_t(n) * n * 2, 0);
+    const glm::dvec3 e1 = t.p[1] - t.p[0], e2 = t.p[2] - t.p[0];
+    for (int pi = 0; pi < m; ++pi) {
+      for (int pj = 0; pi + pj < m; ++pj) {
+        for (int down = 0; down < 2; ++down) {
+          if (down && pi + pj > m - 2) continue;
+          int idx = 0;
+          for (int a = 0; a < pi; ++a) idx += down ? m - 1 - a : m - a;
+          idx += pj;
+          Patch& p = mesh_.patches[first_patch + size_t(down ? m * (m + 1) / 2 + idx : idx)];
+          p.quad = false;
+          p.origin = t.p[0];
+          p.axis_u = e1;
+          p.axis_v = e2;
+          p.div_u = p.div_v = n;
+          p.table = table;
+          auto at = [&](double a, double b) { return t.p[0] + e1 * (a / m) + e2 * (b / m); };
+          if (!down) {
+            p.corner[0] = at(pi, pj);
+            p.corner[1] = at(pi + 1, pj);
+            p.corner[2] = at(pi, pj + 1);
+          } else {
+            p.corner[0] = at(pi + 1, pj);
+            p.corner[1] = at(pi + 1, pj + 1);
+            p.corner[2] = at(pi, pj + 1);
+          }
+          p.corner[3] = p.corner[2];
+        }
+      }
+    }
+    auto patchIndex = [&](int pi, int pj, bool down) {
+      int idx = 0;
+      for (int a = 0; a < pi; ++a) idx += down ? m - 1 - a : m - a;
+      idx += pj;
+      return first_patch + uint32_t(down ? m * (m + 1) / 2 + idx : idx);
+    };
+    std::vector<uint32_t> grid(size_t(n + 1) * (n + 1));
+    for (int i = 0; i <= n; ++i) {
+      for (int j = 0; i + j <= n; ++j) {
+        grid[size_t(i) * (n + 1) + j] = verts.get(
+            t.p[0] + (t.p[1] - t.p[0]) * (double(i) / n) + (t.p[2] - t.p[0]) * (double(j) / n),
+            normal);
+      }
+    }
+    auto vid = [&](int i, int j) { return grid[size_t(i) * (n + 1) + j]; };
+    auto add = [&](uint32_t a, uint32_t b, uint32_t c, uint32_t patch, int i, int j, int down) {
+      mesh_.triangle_tables[table + size_t(i * n + j) * 2 + down] = uint32_t(mesh_.elements.size());
+      Element e = base(si, back, patch);
+      const glm::dvec3 pa = mesh_.vertices[a], pb = mesh_.vertices[b], pc = mesh_.vertices[c];
+      e.vertex[0] = a;
+      e.vertex[1] = b;
+      e.vertex[2] = c;
+      e.vertex[3] = c;
+      e.corners = 3;
+      e.centroid = (pa + pb + pc) / 3.0;
+      e.normal = normal;
+      e.area = 0.5 * glm::length(glm::cross(pb - pa, pc - pa));
+      mesh_.elements.push_back(e);
+    };
+    // Element (i, j) of the fine grid lies in the coarse "up" patch (i / k, j / k) when its
+    // local coordinates stay below that patch's diagonal, in the "down" patch otherwise.
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; i + j < n; ++j) {
+        const int li = i % k, lj = j % k;
+        add(vid(i, j), vid(i + 1, j), vid(i, j + 1), patchIndex(i / k, j / k, li + lj > k - 1),
+            i, j, 0);
+        if (i + j < n - 1) {
+          add(vid(i + 1, j), vid(i + 1, j + 1), vid(i, j + 1),
+              patchIndex(i / k, j / k, li + lj > k - 2), i, j, 1);
+        }
+      }
+    }
+  }
+
+  const Scene& scene_;
+  Mesh& mesh_;
+  size_t max_elements_;
 };
 
 }  // namespace
@@ -68,115 +353,60 @@ Mesh buildMesh(const Scene& scene, const MeshOptions& options) {
   double inside_area = 0, outside_area = 0;
   for (const auto& s : scene.surfaces) {
     for (const auto& t : s.triangles) {
-      (s.role == Role::Exterior ? outside_area : inside_area) += surfaceArea(t);
+      (s.role == Role::Exterior ? outside_area : inside_area) += triangleArea(t);
     }
   }
-  // About 4 A / size^2 triangular elements cover an area A: aim at ~12 000 elements inside and
-  // ~3 000 outside unless told otherwise, which keeps a default solve to seconds.
+  // Defaults aim at ~12 000 elements inside and ~3 000 outside, which keeps a default solve to
+  // seconds; indirect light is shot from patches of about a metre.
   auto choose = [](double area, double target, double lo, double hi) {
     if (area <= 0) return hi;
-    return std::clamp(std::sqrt(4 * area / target), lo, hi);
+    return std::clamp(std::sqrt(area / target), lo, hi);
   };
   mesh.element_size =
       options.element_size > 0 ? options.element_size : choose(inside_area, 12000, 0.05, 1.0);
   mesh.exterior_element_size =
       options.exterior_element_size > 0
           ? options.exterior_element_size
-          : std::max(options.element_size > 0 ? options.element_size : mesh.element_size,
-                     choose(outside_area, 3000, 0.1, 10.0));
-  mesh.patch_size = options.patch_size > 0 ? options.patch_size : 3 * mesh.element_size;
+          : std::max(mesh.element_size, choose(outside_area, 3000, 0.1, 20.0));
+  mesh.patch_size = options.patch_size > 0 ? options.patch_size
+                                           : std::max(3 * mesh.element_size, 1.0);
 
+  Mesher mesher(scene, mesh, options.max_elements);
   for (uint32_t si = 0; si < scene.surfaces.size(); ++si) {
     const Surface& s = scene.surfaces[si];
     const Material& m = scene.materials.at(size_t(s.material));
-    const double size = s.role == Role::Exterior ? mesh.exterior_element_size : mesh.element_size;
-    const double psize = std::max(size, s.role == Role::Exterior ? 3 * size : mesh.patch_size);
+    const bool outside = s.role == Role::Exterior;
+    const double size = outside ? mesh.exterior_element_size : mesh.element_size;
+    double psize = std::max(size, outside ? std::max(3 * size, mesh.patch_size) : mesh.patch_size);
+    // A light source's patches are its point sources for the direct light, the part of the
+    // solution people look at most: pieces of at most 0.25 m keep the point-source error on a
+    // work plane two metres below under half a percent.
+    if (photopic(m.luminance) > 0) psize = std::max(size, std::min(psize, 0.25));
     const bool two_sides = m.double_sided && !isTransition(s.role);
-    for (int side = 0; side < (two_sides ? 2 : 1); ++side) {
-      const bool back = side == 1;
-      std::unordered_map<int64_t, SurfaceVertices> planes;
-      for (const Triangle& tri : s.triangles) {
-        Triangle t = tri;
-        if (back) std::swap(t.p[1], t.p[2]);
-        const glm::dvec3 n = glm::normalize(glm::cross(t.p[1] - t.p[0], t.p[2] - t.p[0]));
-        // Plane key: the normal quantised to ~0.5 degree.
-        const int64_t key = (int64_t(std::llround(n.x * 100)) * 1000 +
-                             int64_t(std::llround(n.y * 100))) * 1000 +
-                            int64_t(std::llround(n.z * 100));
-        auto it = planes.try_emplace(key, mesh, n).first;
-        SurfaceVertices& verts = it->second;
-
-        const double edge = longestEdge(t);
-        const int m_div = std::max(1, int(std::ceil(edge / psize - 1e-9)));
-        const int k_div = std::max(1, int(std::ceil(edge / m_div / size - 1e-9)));
-        const int n_div = m_div * k_div;
-        if (mesh.elements.size() + size_t(n_div) * n_div > options.max_elements) {
-          throw InputError(scene.file, s.name,
-                           "meshing would make more than " + std::to_string(options.max_elements) +
-                               " elements; use a larger --element-size");
-        }
-        auto gridPoint = [&](int i, int j) {
-          return t.p[0] + (t.p[1] - t.p[0]) * (double(i) / n_div) +
-                 (t.p[2] - t.p[0]) * (double(j) / n_div);
-        };
-        // Patches of this triangle: up/down at each (I, J) of the coarse grid.
-        const uint32_t first_patch = uint32_t(mesh.patches.size());
-        auto patchIndex = [&](int pi, int pj, bool down) {
-          // Up patches (I + J <= m - 1) then down patches, row by row.
-          int idx = 0;
-          for (int a = 0; a < pi; ++a) idx += m_div - a;
-          idx += pj;
-          if (!down) return first_patch + uint32_t(idx);
-          int didx = 0;
-          for (int a = 0; a < pi; ++a) didx += m_div - 1 - a;
-          didx += pj;
-          return first_patch + uint32_t(m_div * (m_div + 1) / 2 + didx);
-        };
-        mesh.patches.resize(first_patch + size_t(m_div) * m_div);
-
-        std::vector<uint32_t> grid((n_div + 1) * (n_div + 1));
-        for (int i = 0; i <= n_div; ++i) {
-          for (int j = 0; i + j <= n_div; ++j) grid[i * (n_div + 1) + j] = verts.get(gridPoint(i, j));
-        }
-        auto vid = [&](int i, int j) { return grid[i * (n_div + 1) + j]; };
-        auto addElement = [&](uint32_t a, uint32_t b, uint32_t c, uint32_t patch) {
-          Element e;
-          const glm::dvec3 pa = mesh.vertices[a], pb = mesh.vertices[b], pc = mesh.vertices[c];
-          e.centroid = (pa + pb + pc) / 3.0;
-          e.normal = n;
-          e.area = 0.5 * glm::length(glm::cross(pb - pa, pc - pa));
-          e.reflectance = isTransition(s.role) ? glm::dvec3(0) : m.reflectance;
-          e.exitance_emitted = isTransition(s.role) ? glm::dvec3(0) : kPiValue * m.luminance;
-          e.role = s.role;
-          e.two_sided = two_sides;
-          e.back_side = back;
-          e.surface = si;
-          e.patch = patch;
-          e.vertex[0] = a;
-          e.vertex[1] = b;
-          e.vertex[2] = c;
-          mesh.elements.push_back(e);
-        };
-        for (int i = 0; i < n_div; ++i) {
-          for (int j = 0; i + j < n_div; ++j) {
-            const int li = i % k_div, lj = j % k_div;
-            addElement(vid(i, j), vid(i + 1, j), vid(i, j + 1),
-                       patchIndex(i / k_div, j / k_div, li + lj > k_div - 1));
-            if (i + j < n_div - 1) {
-              addElement(vid(i + 1, j), vid(i + 1, j + 1), vid(i, j + 1),
-                         patchIndex(i / k_div, j / k_div, li + lj > k_div - 2));
-            }
-          }
-        }
-      }
-    }
+    for (int side = 0; side < (two_sides ? 2 : 1); ++side) mesher.surface(si, size, psize, side == 1);
   }
 
-  // Elements were emitted triangle by triangle; group them by patch so each patch owns a
-  // contiguous range (its elements are shot and summed together).
-  std::stable_sort(mesh.elements.begin(), mesh.elements.end(),
-                   [](const Element& a, const Element& b) { return a.patch < b.patch; });
-  for (auto& p : mesh.patches) p = Patch{};
+  // Elements were made piece by piece; group them by patch so each patch owns a contiguous
+  // range (its elements are shot and summed together).
+  std::vector<uint32_t> order(mesh.elements.size());
+  for (uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+    return mesh.elements[a].patch < mesh.elements[b].patch;
+  });
+  std::vector<uint32_t> new_index(order.size());
+  std::vector<Element> sorted;
+  sorted.reserve(order.size());
+  for (uint32_t k = 0; k < order.size(); ++k) {
+    new_index[order[k]] = k;
+    sorted.push_back(mesh.elements[order[k]]);
+  }
+  mesh.elements = std::move(sorted);
+  for (auto& t : mesh.triangle_tables) t = new_index[t];
+  for (auto& p : mesh.patches) {
+    p.element_count = 0;
+    p.area = 0;
+    p.centroid = glm::dvec3(0);
+  }
   for (uint32_t i = 0; i < mesh.elements.size(); ++i) {
     const Element& e = mesh.elements[i];
     Patch& p = mesh.patches[e.patch];
@@ -200,9 +430,9 @@ std::vector<glm::dvec3> interpolateToVertices(const Mesh& mesh,
   std::vector<double> weight(mesh.vertices.size(), 0);
   for (size_t i = 0; i < mesh.elements.size(); ++i) {
     const Element& e = mesh.elements[i];
-    for (uint32_t v : e.vertex) {
-      sum[v] += e.area * per_element[i];
-      weight[v] += e.area;
+    for (int k = 0; k < e.corners; ++k) {
+      sum[e.vertex[k]] += e.area * per_element[i];
+      weight[e.vertex[k]] += e.area;
     }
   }
   for (size_t v = 0; v < sum.size(); ++v) {

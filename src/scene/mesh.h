@@ -1,8 +1,11 @@
 #pragma once
-// Meshing: every surface triangle is subdivided into patches (the shooters of the radiosity
-// solve) and each patch into elements (the receivers), by a regular barycentric grid so that
-// elements nest exactly in their patch. A display mesh shares vertices between elements of the
-// same surface so exitance can be interpolated across them.
+// Meshing: surfaces are subdivided into patches (the shooters of the radiosity solve) and each
+// patch into elements (the receivers), so that elements nest exactly in their patch. Two
+// coplanar triangles that form a parallelogram (every rectangle a modeller writes) are meshed
+// as one parallelogram: a grid of parallelogram elements, fewer and better shaped than
+// triangles of the same size. Other triangles get a regular barycentric grid of triangles. A
+// display mesh shares vertices between elements of the same surface so exitance can be
+// interpolated across them.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -16,7 +19,7 @@ namespace dayflux {
 struct MeshOptions {
   double element_size = 0;           // target edge length, m; 0: chosen from the scene
   double exterior_element_size = 0;  // 0: chosen (coarser than the interior)
-  double patch_size = 0;             // 0: a few elements
+  double patch_size = 0;             // 0: about a metre (indirect light is smooth)
   size_t max_elements = 5'000'000;   // an absurd request fails with a message
 };
 
@@ -31,14 +34,29 @@ struct Element {
   bool back_side = false;  // the reverse face of a double-sided surface
   uint32_t surface = 0;    // index into Scene::surfaces
   uint32_t patch = 0;      // index into Mesh::patches
-  uint32_t vertex[3] = {0, 0, 0};  // display vertices, counter-clockwise seen from the front
+  // Display vertices, counter-clockwise seen from the front: a triangle, or a parallelogram
+  // (drawn as the triangles 0 1 2 and 0 2 3).
+  uint32_t vertex[4] = {0, 0, 0, 0};
+  uint8_t corners = 3;
 };
 
+// A patch is what the item buffers draw: a parallelogram or triangle whose elements partition
+// it on a regular grid, so the element under any point of the patch is found by arithmetic
+// (Mesh::elementAt) instead of by drawing every element.
 struct Patch {
   glm::dvec3 centroid{0};
   glm::dvec3 normal{0, 1, 0};
   double area = 0;
   uint32_t first_element = 0, element_count = 0;
+  bool quad = false;
+  glm::dvec3 corner[4];  // counter-clockwise from the front; corner[3] unused for a triangle
+  // Locating the element: a point q = origin + a axis_u + b axis_v.
+  //  quad: origin/axes span the patch; its elements are div_u x div_v, index a-major.
+  //  triangle: origin/axes span the parent triangle, meshed div_u x div_u; `table` is the
+  //  offset in Mesh::triangle_tables of the parent's element index per (I, J, down) cell.
+  glm::dvec3 origin{0}, axis_u{0}, axis_v{0};
+  int div_u = 1, div_v = 1;
+  uint32_t table = 0;
 };
 
 struct Mesh {
@@ -50,8 +68,13 @@ struct Mesh {
   double exterior_element_size = 0;
   double patch_size = 0;
 
+  std::vector<uint32_t> triangle_tables;
+
   glm::dvec3 corner(const Element& e, int k) const { return vertices[e.vertex[k]]; }
   size_t count(Role r) const;
+  // The element of patch p containing point q (which lies on the patch's plane; points just
+  // outside its edges map to the nearest element).
+  uint32_t elementAt(uint32_t p, const glm::dvec3& q) const;
 };
 
 Mesh buildMesh(const Scene& scene, const MeshOptions& options = {});

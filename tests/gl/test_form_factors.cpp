@@ -18,13 +18,14 @@ struct Setup {
   Mesh mesh;
   std::unique_ptr<ItemScene> items;
   std::unique_ptr<RadiositySolver> solver;
-  explicit Setup(const Scene& scene, double element_size) {
+  Scene scene;
+  explicit Setup(const Scene& s, double element_size) : scene(s) {
     MeshOptions mo;
     mo.element_size = element_size;
     mo.patch_size = element_size;
     mesh = buildMesh(scene, mo);
-    items = std::make_unique<ItemScene>(test::testContext(), mesh);
-    solver = std::make_unique<RadiositySolver>(*items, kAllRoles, SolverOptions{});
+    items = std::make_unique<ItemScene>(test::testContext(), scene, mesh);
+    solver = std::make_unique<RadiositySolver>(*items, kAllRoles, DrawSet{}, SolverOptions{});
   }
   // Form factor from the differential area at `eye` (normal n) to every element of `surface`.
   double pointToSurface(const glm::dvec3& eye, const glm::dvec3& n, uint32_t surface) {

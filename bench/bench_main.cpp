@@ -1,0 +1,229 @@
+// dayflux_bench: the speed of the item-buffer radiosity, measured, not asserted.
+//
+//   dayflux_bench hemicubes [--elements 1000,10000,50000] [--sizes 128,256,512]
+//                           [--backends osmesa,egl] [--count N]
+//       hemicubes per second (render + readback, and the CPU histogram with the hybrid step)
+//   dayflux_bench solve [--elements ...] [--backends ...]
+//       progressive-refinement solve of a luminous-ceiling room to 1 % unshot
+//   dayflux_bench pipeline SCENE [dayflux solve options]
+//       one full solve of a scene, stage by stage
+//
+// Prints a table; timings are the minimum over repeats where repeats are made.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cmd/options.h"
+#include "core/error.h"
+#include "daylight/pipeline.h"
+#include "radiosity/solver.h"
+#include "scene/mesh.h"
+
+using namespace dayflux;
+
+namespace {
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ',')) out.push_back(item);
+  return out;
+}
+
+void rectangle(Scene& s, const glm::dvec3& o, const glm::dvec3& u, const glm::dvec3& v, int m,
+               const char* name) {
+  Surface surface;
+  surface.name = name;
+  surface.material = m;
+  surface.triangles.push_back({{o, o + u, o + u + v}});
+  surface.triangles.push_back({{o, o + u + v, o + v}});
+  s.surfaces.push_back(surface);
+}
+
+// A 6 x 4 x 3 m room lit by a luminous ceiling panel, with a desk.
+Scene benchRoom() {
+  Scene s;
+  s.file = "<bench room>";
+  Material wall, panel;
+  wall.reflectance = glm::dvec3(0.6);
+  panel.reflectance = glm::dvec3(0.8);
+  panel.luminance = glm::dvec3(1500);
+  s.materials = {wall, panel};
+  const double W = 6, D = 4, H = 3;
+  rectangle(s, {0, 0, 0}, {0, 0, D}, {W, 0, 0}, 0, "floor");
+  rectangle(s, {0, H, 0}, {W, 0, 0}, {0, 0, D}, 0, "ceiling");
+  rectangle(s, {0, 0, 0}, {0, H, 0}, {0, 0, D}, 0, "wall");
+  rectangle(s, {W, 0, 0}, {0, 0, D}, {0, H, 0}, 0, "wall");
+  rectangle(s, {0, 0, 0}, {W, 0, 0}, {0, H, 0}, 0, "wall");
+  rectangle(s, {0, 0, D}, {0, H, 0}, {W, 0, 0}, 0, "wall");
+  rectangle(s, {2.4, H - 0.02, 1.7}, {1.2, 0, 0}, {0, 0, 0.6}, 1, "panel");
+  rectangle(s, {2, 0.75, 1.2}, {0, 0, 1.6}, {2, 0, 0}, 0, "desk top");
+  return s;
+}
+
+// Element size giving about `target` elements in the bench room.
+double sizeFor(const Scene& s, size_t target) {
+  double size = 0.5;
+  for (int i = 0; i < 40; ++i) {
+    MeshOptions mo;
+    mo.element_size = size;
+    const size_t n = buildMesh(s, mo).elements.size();
+    if (std::abs(double(n) - double(target)) < 0.05 * double(target)) break;
+    size *= std::sqrt(double(n) / double(target));
+  }
+  return size;
+}
+
+struct Args {
+  std::vector<size_t> elements{1000, 10000, 50000};
+  std::vector<int> sizes{128, 256, 512};
+  std::vector<std::string> backends{"osmesa", "egl"};
+  int count = 40;
+};
+
+Args parse(int argc, char** argv, int first) {
+  Args a;
+  for (int i = first; i + 1 < argc; i += 2) {
+    const std::string k = argv[i], v = argv[i + 1];
+    if (k == "--elements") {
+      a.elements.clear();
+      for (auto& x : split(v)) a.elements.push_back(std::stoul(x));
+    } else if (k == "--sizes") {
+      a.sizes.clear();
+      for (auto& x : split(v)) a.sizes.push_back(std::stoi(x));
+    } else if (k == "--backends") {
+      a.backends = split(v);
+    } else if (k == "--count") {
+      a.count = std::stoi(v);
+    } else {
+      throw InputError("option " + k, "", "unknown bench option");
+    }
+  }
+  return a;
+}
+
+int benchHemicubes(const Args& a) {
+  std::printf("%-8s %-22s %9s %6s %12s %12s %12s\n", "backend", "renderer", "elements", "N",
+              "render ms", "integrate ms", "hemicubes/s");
+  const Scene scene = benchRoom();
+  for (const auto& b : a.backends) {
+    std::unique_ptr<gl::Context> ctx;
+    try {
+      ctx = gl::createOffscreenContext(gl::parseBackend(b));
+    } catch (const InternalError& e) {
+      std::printf("%-8s unavailable: %s\n", b.c_str(), e.what());
+      continue;
+    }
+    for (size_t target : a.elements) {
+      MeshOptions mo;
+      mo.element_size = sizeFor(scene, target);
+      const Mesh mesh = buildMesh(scene, mo);
+      ItemScene items(*ctx, scene, mesh);
+      for (int n : a.sizes) {
+        HemicubeLayout layout(n);
+        HemicubeIntegrator integrator(layout, items, HybridOptions{});
+        std::vector<uint32_t> ids;
+        double render = 1e300, integrate = 1e300;
+        for (int k = 0; k < a.count; ++k) {
+          const Element& e = mesh.elements[(size_t(k) * 7919) % mesh.elements.size()];
+          const Frame f = Frame::fromNormal(e.normal);
+          const glm::dvec3 eye = e.centroid + items.eyeOffset() * f.n;
+          Stopwatch t;
+          items.renderHemicube(layout, eye, f, DrawSet{}, ids);
+          render = std::min(render, t.seconds());
+          t.restart();
+          integrator.integrate(ids, eye, f, kAllRoles, nullptr);
+          integrate = std::min(integrate, t.seconds());
+        }
+        std::printf("%-8s %-22.22s %9zu %6d %12.2f %12.2f %12.1f\n", b.c_str(),
+                    ctx->info().renderer.c_str(), mesh.elements.size(), n, 1e3 * render,
+                    1e3 * integrate, 1.0 / (render + integrate));
+        std::fflush(stdout);
+      }
+    }
+  }
+  return 0;
+}
+
+int benchSolve(const Args& a) {
+  std::printf("%-8s %9s %8s %6s %8s %10s %10s\n", "backend", "elements", "patches", "N", "shots",
+              "solve s", "shots/s");
+  const Scene scene = benchRoom();
+  for (const auto& b : a.backends) {
+    std::unique_ptr<gl::Context> ctx;
+    try {
+      ctx = gl::createOffscreenContext(gl::parseBackend(b));
+    } catch (const InternalError& e) {
+      std::printf("%-8s unavailable: %s\n", b.c_str(), e.what());
+      continue;
+    }
+    for (size_t target : a.elements) {
+      MeshOptions mo;
+      mo.element_size = sizeFor(scene, target);
+      const Mesh mesh = buildMesh(scene, mo);
+      ItemScene items(*ctx, scene, mesh);
+      for (int n : a.sizes) {
+        SolverOptions so;
+        so.hemicube = n;
+        RadiositySolver solver(items, kAllRoles, DrawSet{}, so);
+        solver.addEmission();
+        const SolverStats s = solver.solve();
+        std::printf("%-8s %9zu %8zu %6d %8zu %10.2f %10.1f\n", b.c_str(), mesh.elements.size(),
+                    mesh.patches.size(), n, s.shots, s.seconds, double(s.shots) / s.seconds);
+        std::fflush(stdout);
+      }
+    }
+  }
+  return 0;
+}
+
+int benchPipeline(int argc, char** argv) {
+  std::vector<std::string> args{"solve"};
+  for (int i = 2; i < argc; ++i) args.push_back(argv[i]);
+  bool has_out = false;
+  for (auto& s : args) has_out = has_out || s == "--out";
+  if (!has_out) {
+    args.push_back("--out");
+    args.push_back("/tmp/dayflux-bench-out");
+  }
+  const auto parsed = cli::parseArguments(args);
+  Progress progress(true);
+  const SolveResult r = runSolve(parsed.solve.request, progress);
+  std::printf("scene %s\nrenderer %s (%s)\nelements %zu (interior %zu, exterior %zu, window %zu, "
+              "opening %zu), patches %zu\n",
+              parsed.solve.request.scene_path.c_str(), r.gl.renderer.c_str(), r.gl.backend.c_str(),
+              r.mesh.elements.size(), r.mesh.count(Role::Interior), r.mesh.count(Role::Exterior),
+              r.mesh.count(Role::Window), r.mesh.count(Role::Opening), r.mesh.patches.size());
+  std::printf("%-28s %10s\n", "stage", "seconds");
+  for (const auto& t : r.timings) std::printf("%-28s %10.3f\n", t.name.c_str(), t.seconds);
+  std::printf("%-28s %10.3f\n", "total", r.total_seconds);
+  std::printf("exterior shots %zu, interior shots %zu (residual %.2f %%), projections %zu, "
+              "window elements %zu, sensors %zu\n",
+              r.exterior.shots, r.interior.shots,
+              r.interior.injected > 0 ? 100 * r.interior.unshot / r.interior.injected : 0.0,
+              r.projections, r.window_elements, r.sensors.size());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const std::string what = argc > 1 ? argv[1] : "";
+    if (what == "hemicubes") return benchHemicubes(parse(argc, argv, 2));
+    if (what == "solve") return benchSolve(parse(argc, argv, 2));
+    if (what == "pipeline" && argc > 2) return benchPipeline(argc, argv);
+    std::fprintf(stderr, "usage: dayflux_bench hemicubes|solve [options] | pipeline SCENE [options]\n");
+    return 2;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "dayflux_bench: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "dayflux_bench: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,129 @@
+#include "daylight/exterior_direct.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "daylight/projection_tiles.h"
+#include "sky/tregenza.h"
+
+namespace dayflux {
+
+void projectDirectional(ItemScene& items, const glm::dvec3& to_source, double normal_illuminance,
+                        RoleMask receivers, DrawSet draw, double cell_size,
+                        const ProjectionOptions& options,
+                        const std::function<void(uint32_t, double)>& deliver) {
+  const Mesh& mesh = items.mesh();
+  const glm::dvec3 source = glm::normalize(to_source);
+  std::vector<glm::dvec3> points;
+  std::vector<uint32_t> facing;
+  glm::dvec3 lo(1e300), hi(-1e300);
+  for (uint32_t j = 0; j < mesh.elements.size(); ++j) {
+    const Element& e = mesh.elements[j];
+    if (!((receivers >> uint32_t(e.role)) & 1u) || glm::dot(e.normal, source) <= 0) continue;
+    facing.push_back(j);
+    for (int k = 0; k < e.corners; ++k) {
+      lo = glm::min(lo, mesh.corner(e, k));
+      hi = glm::max(hi, mesh.corner(e, k));
+    }
+  }
+  if (facing.empty()) return;
+  for (int c = 0; c < 8; ++c) {
+    points.push_back({c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z});
+  }
+  const ProjectionPlane plane(-source, items.boundsLow(), items.boundsHigh(), points, cell_size,
+                              options.max_tile);
+  std::vector<std::vector<uint32_t>> tile_ids(plane.tiles().size());
+  std::vector<uint32_t> cells(mesh.elements.size(), 0);
+  for (size_t t = 0; t < plane.tiles().size(); ++t) {
+    const ProjectionTile& tile = plane.tiles()[t];
+    items.renderParallel(plane.origin(), plane.right(), plane.up(), plane.forward(), tile.u0,
+                         tile.u0 + tile.width * cell_size, tile.v0,
+                         tile.v0 + tile.height * cell_size, plane.depth(), tile.width, tile.height,
+                         draw, tile_ids[t]);
+    for (uint32_t id : tile_ids[t]) {
+      if (items.isElement(id)) ++cells[id - 1];
+    }
+  }
+  const double cell_flux = normal_illuminance * cell_size * cell_size;
+  const uint32_t threshold = options.hybrid.enabled ? uint32_t(options.hybrid.threshold_cells) : 0;
+  // Large elements: their cells. Small ones: a ray through the centre, scaled as a group to
+  // the flux their cells received (the same rule as the hemicube's hybrid step).
+  double small_cells = 0, small_rays = 0;
+  std::vector<std::pair<uint32_t, double>> rays;
+  for (uint32_t j : facing) {
+    const Element& e = mesh.elements[j];
+    if (cells[j] >= threshold) {
+      if (cells[j] > 0) deliver(j, cells[j] * cell_flux);
+      continue;
+    }
+    small_cells += cells[j] * cell_flux;
+    const glm::dvec3 q = plane.project(e.centroid);
+    int tile, cell;
+    if (!plane.cellAt(q.x, q.y, tile, cell)) continue;
+    const uint32_t seen = tile_ids[size_t(tile)][size_t(cell)];
+    bool visible = seen == 0 || seen == j + 1;
+    if (!visible) {
+      const ItemPlane& k = items.plane(seen);
+      const double denom = glm::dot(k.normal, plane.forward());
+      const double t_k = std::abs(denom) < 1e-12
+                             ? 1e300
+                             : glm::dot(k.normal, k.point - plane.origin()) / denom;
+      visible = t_k >= q.z * (1 - 1e-6) - 1e-6;
+    }
+    if (!visible) continue;
+    const double flux = normal_illuminance * e.area * glm::dot(e.normal, source);
+    small_rays += flux;
+    rays.emplace_back(j, flux);
+  }
+  const double scale = small_rays > 0 && small_cells > 0 ? small_cells / small_rays : 1.0;
+  for (const auto& [j, flux] : rays) deliver(j, flux * scale);
+}
+
+size_t shineOnExterior(ItemScene& items, const sky::DaylightConditions& daylight,
+                       const Orientation& orientation, RadiositySolver& exterior,
+                       const ProjectionOptions& options, Progress* progress) {
+  const Mesh& mesh = items.mesh();
+  if (mesh.count(Role::Exterior) == 0 || !daylight.sky) return 0;
+  const double cell = mesh.exterior_element_size / options.cells_per_element;
+  // Everything occludes; only exterior elements receive. The interior and the transition
+  // surfaces are drawn as their few original triangles.
+  const DrawSet draw{roleBit(Role::Exterior),
+                     roleBit(Role::Interior) | roleBit(Role::Window) | roleBit(Role::Opening)};
+  auto deliver = [&](uint32_t j, double flux) { exterior.addIncident(j, glm::dvec3(flux)); };
+  const auto& patches = sky::tregenzaPatches();
+  const auto luminance = sky::integratePatches(*daylight.sky, patches);
+  const size_t total = 1 + 2 * patches.size();
+  size_t drawn = 0;
+  if (progress) progress->begin("exterior direct (sun, 145 sky and 145 ground projections)", double(total));
+  if (daylight.sun.up) {
+    projectDirectional(items, orientation.toScene(daylight.sun.direction()),
+                       daylight.sun.direct_normal, roleBit(Role::Exterior), draw, cell, options,
+                       deliver);
+    ++drawn;
+  }
+  for (size_t p = 0; p < patches.size(); ++p) {
+    if (luminance[p].integral > 0) {
+      projectDirectional(items, orientation.toScene(patches[p].centre), luminance[p].integral,
+                         roleBit(Role::Exterior), draw, cell, options, deliver);
+      ++drawn;
+    }
+    if (progress) progress->update(double(1 + p));
+  }
+  if (daylight.ground_luminance > 0) {
+    // The virtual ground: an inverted dome of uniform luminance, the sky patches mirrored
+    // below the horizon.
+    for (size_t p = 0; p < patches.size(); ++p) {
+      sky::Enu d = patches[p].centre;
+      d.z = -d.z;
+      projectDirectional(items, orientation.toScene(d),
+                         daylight.ground_luminance * patches[p].solid_angle,
+                         roleBit(Role::Exterior), draw, cell, options, deliver);
+      ++drawn;
+      if (progress) progress->update(double(1 + patches.size() + p));
+    }
+  }
+  if (progress) progress->end(std::to_string(drawn) + " projections");
+  return drawn;
+}
+
+}  // namespace dayflux

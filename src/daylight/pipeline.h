@@ -1,0 +1,66 @@
+#pragma once
+// The solve, stage by stage (DESIGN.md): scene, sky, exterior direct, exterior interreflection,
+// window transfer, interior interreflection, sensors. The command line and the viewer both run
+// it; what it returns is everything the result files are written from.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/progress.h"
+#include "daylight/glazing.h"
+#include "gl/context.h"
+#include "radiosity/sensors.h"
+#include "radiosity/solver.h"
+#include "scene/grid.h"
+#include "scene/mesh.h"
+#include "scene/scene.h"
+#include "sky/daylight_conditions.h"
+
+namespace dayflux {
+
+struct SolveRequest {
+  std::string scene_path;
+  sky::DaylightSpec daylight;
+  double north = 0;  // --north, degrees
+  MeshOptions mesh;
+  SolverOptions solver;             // hemicube, tolerance, hybrid
+  int sensor_hemicube = 512;        // the virtual photometers' resolution
+  int window_hemicube = 0;          // 0: the solver's
+  double projection_cells = 10;     // projection cells per element edge
+  FresnelModel fresnel = FresnelModel::Exact;
+  gl::Backend backend = gl::Backend::Auto;
+  std::string sensors_file;         // --sensors
+  std::optional<GridSpec> grid;     // --grid
+};
+
+struct StageTime {
+  std::string name;
+  double seconds = 0;
+};
+
+struct SolveResult {
+  Scene scene;
+  Mesh mesh;
+  sky::DaylightConditions daylight;
+  gl::ContextInfo gl;
+  std::vector<glm::dvec3> exitance;    // per element, lm/m2 leaving the front
+  std::vector<glm::dvec3> irradiance;  // per element, lm/m2 arriving
+  std::vector<Sensor> sensors;         // --sensors points first, then the grid
+  std::vector<SensorReading> readings;
+  size_t pts_count = 0;                // how many of `sensors` came from --sensors
+  std::optional<Grid> grid;
+  SolverStats exterior, interior;
+  size_t projections = 0;              // parallel projections drawn
+  size_t window_elements = 0;          // transition elements that transferred flux
+  double transmitted_flux = 0;         // photopic lm through the transition surfaces
+  double sun_flux = 0;                 // of it, direct sun
+  std::vector<StageTime> timings;
+  double total_seconds = 0;
+  std::vector<std::string> warnings;
+};
+
+// Throws InputError for bad input (before any heavy work where it can be known early) and
+// InternalError when the work cannot be done.
+SolveResult runSolve(const SolveRequest& request, Progress& progress);
+
+}  // namespace dayflux

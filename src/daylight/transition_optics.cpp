@@ -1,0 +1,37 @@
+#include "daylight/transition_optics.h"
+
+namespace dayflux {
+
+TransitionOptics::TransitionOptics(const Scene& scene, FresnelModel model)
+    : scene_(scene), model_(model) {
+  for (size_t m = 0; m < scene.materials.size(); ++m) {
+    if (!scene.materials[m].glazed) continue;
+    Glazing g = scene.materials[m].glazing;
+    g.model = model;
+    glazing_.emplace(int(m), GlazingTransmittance(g));
+  }
+}
+
+glm::dvec3 TransitionOptics::transmittance(const Element& e, double cos_theta) const {
+  if (e.role == Role::Opening) return glm::dvec3(1);
+  const int m = scene_.surfaces[e.surface].material;
+  const auto it = glazing_.find(m);
+  if (it == glazing_.end()) return glm::dvec3(1);
+  return it->second.rgb(cos_theta);
+}
+
+const std::vector<glm::dvec3>& TransitionOptics::cellTable(const Element& e,
+                                                           const HemicubeLayout& layout) {
+  const int m = scene_.surfaces[e.surface].material;
+  const bool glazed = e.role == Role::Window && glazing_.count(m);
+  std::vector<glm::dvec3>& table = glazed ? tables_[m] : opening_table_;
+  if (table.size() != layout.cellCount()) {
+    table.resize(layout.cellCount());
+    for (size_t c = 0; c < table.size(); ++c) {
+      table[c] = glazed ? glazing_.at(m).rgb(layout.localDirection(c).z) : glm::dvec3(1);
+    }
+  }
+  return table;
+}
+
+}  // namespace dayflux

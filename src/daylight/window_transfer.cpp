@@ -1,0 +1,76 @@
+#include "daylight/window_transfer.h"
+
+namespace dayflux {
+
+Frame outwardFrame(const Frame& inward) {
+  Frame f;
+  f.t1 = inward.t1;
+  f.t2 = -inward.t2;
+  f.n = -inward.n;
+  return f;
+}
+
+WindowTransferStats transferThroughWindows(ItemScene& items, OutsideLuminance& outside,
+                                           TransitionOptics& optics,
+                                           const std::vector<glm::dvec3>& exterior_exitance,
+                                           RadiositySolver& interior, int resolution,
+                                           Progress* progress) {
+  WindowTransferStats stats;
+  const Mesh& mesh = items.mesh();
+  const HemicubeLayout layout(resolution);
+  // Looking out, exterior elements are seen with their exitance; the interior and the glazing
+  // only occlude, so they are drawn as their original triangles.
+  const DrawSet out_draw{roleBit(Role::Exterior),
+                         roleBit(Role::Interior) | roleBit(Role::Window) | roleBit(Role::Opening)};
+  std::vector<uint32_t> transitions;
+  for (uint32_t j = 0; j < mesh.elements.size(); ++j) {
+    if (isTransition(mesh.elements[j].role)) transitions.push_back(j);
+  }
+  if (progress) progress->begin("window transfer", double(transitions.size()));
+  std::vector<uint32_t> ids;
+  std::vector<glm::dvec3> gathered(layout.cellCount()), weights(layout.cellCount());
+  for (size_t n = 0; n < transitions.size(); ++n) {
+    const Element& w = mesh.elements[transitions[n]];
+    const Frame in = Frame::fromNormal(w.normal);
+    const Frame out = outwardFrame(in);
+    const glm::dvec3 eye_out = w.centroid + items.eyeOffset() * out.n;
+    items.renderHemicube(layout, eye_out, out, out_draw, ids);
+    const std::vector<float>& sky = outside.cellTable(out, layout);
+    for (size_t c = 0; c < ids.size(); ++c) {
+      const uint32_t id = ids[c];
+      if (id == 0) {
+        gathered[c] = glm::dvec3(sky[c]);
+      } else if (items.isElement(id)) {
+        // Exterior element: Lambertian, seen from its front or not at all.
+        const Element& k = mesh.elements[id - 1];
+        gathered[c] = glm::dot(k.normal, eye_out - k.centroid) > 0
+                          ? exterior_exitance[id - 1] / kPiValue
+                          : glm::dvec3(0);
+      } else {
+        gathered[c] = glm::dvec3(0);
+      }
+    }
+    // Reversed: the inward cell c carries what the outward mirrored cell gathered, through the
+    // glass at that cell's angle. Flux into a cell is pi L T A dF.
+    const std::vector<glm::dvec3>& t = optics.cellTable(w, layout);
+    bool any = false;
+    for (size_t c = 0; c < weights.size(); ++c) {
+      const size_t m = layout.mirroredCell(c);
+      weights[c] = kPiValue * w.area * gathered[m] * t[c];
+      any = any || weights[c].x > 0 || weights[c].y > 0 || weights[c].z > 0;
+    }
+    stats.hemicubes += 1;
+    if (any) {
+      const double before = interior.injectedFlux();
+      interior.shootDirectional(w.centroid, in, weights);
+      stats.transmitted += interior.injectedFlux() - before;
+      stats.hemicubes += 1;
+    }
+    ++stats.elements;
+    if (progress) progress->update(double(n + 1));
+  }
+  if (progress) progress->end(std::to_string(stats.elements) + " elements");
+  return stats;
+}
+
+}  // namespace dayflux

@@ -1,0 +1,193 @@
+#include "io/results.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace dayflux {
+
+namespace {
+
+std::string number(double v, const char* format) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+double daylightReference(const SolveResult& r) {
+  return r.daylight.sky ? r.daylight.diffuse_horizontal : 0.0;
+}
+
+struct Stats {
+  size_t count = 0;
+  double min = 0, mean = 0, max = 0;
+};
+
+Stats statsOf(const std::vector<double>& v) {
+  Stats s;
+  s.count = v.size();
+  if (v.empty()) return s;
+  s.min = *std::min_element(v.begin(), v.end());
+  s.max = *std::max_element(v.begin(), v.end());
+  double sum = 0;
+  for (double x : v) sum += x;
+  s.mean = sum / double(v.size());
+  return s;
+}
+
+nlohmann::ordered_json illuminanceStats(const std::vector<double>& lux, double reference) {
+  nlohmann::ordered_json j;
+  const Stats s = statsOf(lux);
+  j["count"] = s.count;
+  j["min_lux"] = s.min;
+  j["mean_lux"] = s.mean;
+  j["max_lux"] = s.max;
+  // Uniformity as lighting standards use it: minimum over mean (and over maximum).
+  j["uniformity_min_mean"] = s.mean > 0 ? s.min / s.mean : 0.0;
+  j["uniformity_min_max"] = s.max > 0 ? s.min / s.max : 0.0;
+  if (reference > 0) {
+    std::vector<double> df;
+    for (double e : lux) df.push_back(100 * e / reference);
+    const Stats d = statsOf(df);
+    nlohmann::ordered_json dj;
+    dj["min_pct"] = d.min;
+    dj["mean_pct"] = d.mean;
+    dj["max_pct"] = d.max;
+    size_t above2 = 0;
+    for (double x : df) above2 += x >= 2.0;
+    dj["fraction_at_least_2pct"] = df.empty() ? 0.0 : double(above2) / double(df.size());
+    j["daylight_factor"] = dj;
+  }
+  return j;
+}
+
+nlohmann::ordered_json solverJson(const SolverStats& s) {
+  nlohmann::ordered_json j;
+  j["shots"] = s.shots;
+  j["injected_lm"] = s.injected;
+  j["absorbed_lm"] = s.absorbed;
+  j["escaped_lm"] = s.escaped;
+  j["unshot_lm"] = s.unshot;
+  j["residual_pct"] = s.injected > 0 ? 100 * s.unshot / s.injected : 0.0;
+  j["converged"] = s.converged;
+  j["seconds"] = s.seconds;
+  return j;
+}
+
+}  // namespace
+
+std::string sensorsCsv(const SolveResult& r) {
+  std::string out = "x,y,z,dx,dy,dz,illuminance_lux,daylight_factor_pct\n";
+  const double reference = daylightReference(r);
+  for (size_t i = 0; i < r.sensors.size(); ++i) {
+    const Sensor& s = r.sensors[i];
+    const double e = r.readings[i].illuminance;
+    out += number(s.position.x, "%.6g") + "," + number(s.position.y, "%.6g") + "," +
+           number(s.position.z, "%.6g") + "," + number(s.direction.x, "%.6g") + "," +
+           number(s.direction.y, "%.6g") + "," + number(s.direction.z, "%.6g") + "," +
+           number(e, "%.4f") + ",";
+    if (reference > 0) out += number(100 * e / reference, "%.5f");
+    out += "\n";
+  }
+  return out;
+}
+
+nlohmann::ordered_json summaryJson(const SolveRequest& request, const SolveResult& r) {
+  nlohmann::ordered_json j;
+  j["dayflux_version"] = DAYFLUX_VERSION;
+  j["scene"] = request.scene_path;
+
+  nlohmann::ordered_json sky;
+  sky["model"] = r.daylight.sky ? r.daylight.sky->model().name() : "none";
+  sky["description"] = r.daylight.description;
+  sky["diffuse_horizontal_lux"] = r.daylight.diffuse_horizontal;
+  sky["global_horizontal_lux"] = r.daylight.global_horizontal;
+  sky["unobstructed_horizontal_lux"] = r.daylight.diffuse_horizontal;
+  sky["ground_reflectance"] = r.daylight.ground_reflectance;
+  sky["ground_luminance_cd_m2"] = r.daylight.ground_luminance;
+  if (r.daylight.sky) sky["zenith_luminance_cd_m2"] = r.daylight.sky->zenithLuminance();
+  nlohmann::ordered_json details = nlohmann::ordered_json::object();
+  for (const auto& [k, v] : r.daylight.details) details[k] = v;
+  sky["details"] = details;
+  j["sky"] = sky;
+
+  nlohmann::ordered_json sun;
+  sun["present"] = r.daylight.sun.up;
+  sun["altitude_deg"] = r.daylight.sun.altitude / sky::kDeg;
+  sun["azimuth_deg"] = r.daylight.sun.azimuth / sky::kDeg;
+  sun["direct_normal_lux"] = r.daylight.sun.up ? r.daylight.sun.direct_normal : 0.0;
+  j["sun"] = sun;
+
+  nlohmann::ordered_json elements;
+  elements["total"] = r.mesh.elements.size();
+  elements["interior"] = r.mesh.count(Role::Interior);
+  elements["exterior"] = r.mesh.count(Role::Exterior);
+  elements["window"] = r.mesh.count(Role::Window);
+  elements["opening"] = r.mesh.count(Role::Opening);
+  elements["patches"] = r.mesh.patches.size();
+  elements["element_size_m"] = r.mesh.element_size;
+  elements["exterior_element_size_m"] = r.mesh.exterior_element_size;
+  elements["patch_size_m"] = r.mesh.patch_size;
+  elements["scene_triangles"] = r.scene.triangleCount();
+  elements["degenerate_triangles_skipped"] = r.scene.degenerate_triangles;
+  j["elements"] = elements;
+
+  nlohmann::ordered_json settings;
+  settings["hemicube"] = request.solver.hemicube;
+  settings["sensor_hemicube"] = request.sensor_hemicube;
+  settings["window_hemicube"] =
+      request.window_hemicube > 0 ? request.window_hemicube : request.solver.hemicube;
+  settings["tolerance"] = request.solver.tolerance;
+  settings["hybrid"] = request.solver.hybrid.enabled;
+  settings["hybrid_threshold_cells"] = request.solver.hybrid.threshold_cells;
+  settings["fresnel"] = request.fresnel == FresnelModel::Exact ? "exact" : "schlick";
+  settings["north_deg"] = request.north;
+  j["settings"] = settings;
+
+  nlohmann::ordered_json gl;
+  gl["backend"] = r.gl.backend;
+  gl["vendor"] = r.gl.vendor;
+  gl["renderer"] = r.gl.renderer;
+  gl["version"] = r.gl.version;
+  j["gl"] = gl;
+
+  nlohmann::ordered_json solve;
+  solve["exterior"] = solverJson(r.exterior);
+  solve["interior"] = solverJson(r.interior);
+  solve["projections"] = r.projections;
+  solve["window_elements"] = r.window_elements;
+  solve["transmitted_lm"] = r.transmitted_flux;
+  solve["direct_sun_lm"] = r.sun_flux;
+  j["solve"] = solve;
+
+  const double reference = daylightReference(r);
+  nlohmann::ordered_json sensors;
+  std::vector<double> all, pts, grid;
+  std::vector<size_t> inside;
+  for (size_t i = 0; i < r.readings.size(); ++i) {
+    all.push_back(r.readings[i].illuminance);
+    (i < r.pts_count ? pts : grid).push_back(r.readings[i].illuminance);
+    if (r.readings[i].inside_geometry) inside.push_back(i);
+  }
+  sensors["all"] = illuminanceStats(all, reference);
+  if (r.pts_count > 0) sensors["points"] = illuminanceStats(pts, reference);
+  if (r.grid) {
+    nlohmann::ordered_json g = illuminanceStats(grid, reference);
+    g["height_m"] = request.grid->height;
+    g["spacing_m"] = request.grid->spacing;
+    g["columns"] = r.grid->columns;
+    g["rows"] = r.grid->rows;
+    sensors["grid"] = g;
+  }
+  sensors["inside_geometry"] = inside;
+  j["sensors"] = sensors;
+
+  nlohmann::ordered_json timings;
+  for (const auto& t : r.timings) timings[t.name] = t.seconds;
+  timings["total"] = r.total_seconds;
+  j["timings_s"] = timings;
+  j["warnings"] = r.warnings;
+  return j;
+}
+
+}  // namespace dayflux

@@ -1,0 +1,62 @@
+#pragma once
+// The virtual photometer: illuminance at a point by a gathering hemicube there. Each cell sees
+// an element (whose exitance it collects), a transition surface (through which the outside is
+// seen: supplied by the daylight stage) or nothing.
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "radiosity/hemicube_integrator.h"
+#include "radiosity/item_scene.h"
+
+namespace dayflux {
+
+struct Sensor {
+  glm::dvec3 position{0};
+  glm::dvec3 direction{0, 1, 0};  // unit
+};
+
+// What is seen beyond the transition surfaces (and, for a sensor outdoors, in empty cells).
+class OutsideView {
+ public:
+  virtual ~OutsideView() = default;
+  // Sets weights[c] (exitance-equivalent: pi times the luminance seen, RGB lm/m2) for every cell
+  // of a sensor hemicube at `eye` whose item buffer `ids` shows a transition element or
+  // nothing; `outdoors` says whether empty cells see the sky (a sensor with no room around it)
+  // or nothing (inside, a crack in the model must not let light in).
+  virtual void fillCells(const glm::dvec3& eye, const Frame& frame, const HemicubeLayout& layout,
+                         const std::vector<uint32_t>& ids, bool outdoors,
+                         std::vector<glm::dvec3>& weights) = 0;
+  // Direct sun illuminance (RGB lux) on a receiver at `eye` facing `normal`, given what the
+  // sensor's hemicube sees in the sun's direction.
+  virtual glm::dvec3 directSun(const glm::dvec3& eye, const glm::dvec3& normal,
+                               const Frame& frame, const HemicubeLayout& layout,
+                               const std::vector<uint32_t>& ids, bool outdoors) = 0;
+};
+
+struct SensorReading {
+  glm::dvec3 rgb{0};          // lux per channel
+  double illuminance = 0;     // photopic lux
+  double sun = 0;             // photopic lux of it from the direct sun
+  bool inside_geometry = false;  // most of its view is the back of surfaces
+  bool outdoors = false;
+};
+
+class SensorMeter {
+ public:
+  SensorMeter(ItemScene& scene, int resolution, HybridOptions hybrid);
+
+  // `exitance`: per element, lm/m2 leaving its front side (Lambertian).
+  SensorReading measure(const Sensor& sensor, const std::vector<glm::dvec3>& exitance,
+                        OutsideView* outside);
+  const HemicubeLayout& layout() const { return layout_; }
+
+ private:
+  ItemScene& scene_;
+  HemicubeLayout layout_;
+  HemicubeIntegrator integrator_;
+  std::vector<uint32_t> ids_;
+  std::vector<glm::dvec3> weights_;
+};
+
+}  // namespace dayflux
