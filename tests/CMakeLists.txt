@@ -28,11 +28,12 @@ endif()
 # Command-line tests: the dayflux binary on files in tests/data, checking exit status and messages.
 file(GLOB DAYFLUX_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.cpp)
 if(DAYFLUX_CLI_TESTS)
-  add_executable(dayflux_cli_tests doctest_main.cpp support.cpp ${DAYFLUX_CLI_TESTS})
+  add_executable(dayflux_cli_tests doctest_main.cpp support.cpp cli/cli_support.cpp ${DAYFLUX_CLI_TESTS})
   target_link_libraries(dayflux_cli_tests PRIVATE dayflux_cli doctest::doctest)
   target_compile_definitions(dayflux_cli_tests PRIVATE DAYFLUX_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                              DAYFLUX_EXAMPLES="${CMAKE_SOURCE_DIR}/examples"
                              DAYFLUX_EXE="$<TARGET_FILE:dayflux>")
+  target_include_directories(dayflux_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_dependencies(dayflux_cli_tests dayflux)
   doctest_discover_tests(dayflux_cli_tests)
 endif()

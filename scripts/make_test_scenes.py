@@ -1,0 +1,47 @@
+#!/usr/bin/env python3
+"""Writes the small scenes the command-line tests use into tests/data/scenes/."""
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(__file__))
+from gltf_writer import Gltf, rect  # noqa: E402
+
+OUT = os.path.join(os.path.dirname(__file__), "..", "tests", "data", "scenes")
+
+
+def room(g, w, d, h, wall, holes_south=()):
+    g.mesh("floor", rect((0, 0, 0), (0, 0, d), (w, 0, 0)), wall)
+    g.mesh("ceiling", rect((0, h, 0), (w, 0, 0), (0, 0, d)), wall)
+    g.mesh("wall west", rect((0, 0, 0), (0, h, 0), (0, 0, d)), wall)
+    g.mesh("wall east", rect((w, 0, 0), (0, 0, d), (0, h, 0)), wall)
+    g.mesh("wall north", rect((0, 0, 0), (w, 0, 0), (0, h, 0)), wall)
+    g.mesh("wall south", rect((0, 0, d), (0, h, 0), (w, 0, 0)), wall)
+
+
+def lit_box():
+    """2 x 2 x 2 m grey room with a 0.5 x 0.5 m luminous panel on the ceiling: no window."""
+    g = Gltf()
+    room(g, 2, 2, 2, g.material("grey", (0.5, 0.5, 0.5)))
+    panel = g.material("panel", (0.5, 0.5, 0.5), luminance=2000.0)
+    g.mesh("panel", rect((0.75, 1.99, 0.75), (0.5, 0, 0), (0, 0, 0.5)), panel)
+    g.write(os.path.join(OUT, "lit-box.gltf"))
+
+
+def exterior_only():
+    """A window and exterior walls but no interior surface."""
+    g = Gltf()
+    ext = g.material("brick", (0.3, 0.2, 0.2), role="exterior")
+    glass = g.material("glass", (1, 1, 1), transmission=0.8)
+    g.mesh("ground", rect((-5, 0, -5), (0, 0, 10), (10, 0, 0)), ext)
+    g.mesh("window", rect((0, 1, 0), (1, 0, 0), (0, 1, 0)), glass)
+    g.write(os.path.join(OUT, "exterior-only.gltf"))
+
+
+def main():
+    os.makedirs(OUT, exist_ok=True)
+    lit_box()
+    exterior_only()
+
+
+if __name__ == "__main__":
+    main()
