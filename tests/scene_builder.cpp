@@ -39,6 +39,21 @@ SceneBuilder& SceneBuilder::rectangle(const glm::dvec3& o, const glm::dvec3& u,
   return *this;
 }
 
+SceneBuilder& SceneBuilder::rectangleWithHole(const glm::dvec3& origin, const glm::dvec3& u,
+                                              const glm::dvec3& v, double a0, double a1,
+                                              double b0, double b1, int material, Role role) {
+  const double as[] = {0, a0, a1, 1}, bs[] = {0, b0, b1, 1};
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      if (i == 1 && j == 1) continue;
+      if (as[i + 1] <= as[i] || bs[j + 1] <= bs[j]) continue;
+      rectangle(origin + u * as[i] + v * bs[j], u * (as[i + 1] - as[i]), v * (bs[j + 1] - bs[j]),
+                material, role);
+    }
+  }
+  return *this;
+}
+
 SceneBuilder& SceneBuilder::boxInside(const glm::dvec3& lo, const glm::dvec3& hi, int material,
                                       Role role) {
   const glm::dvec3 d = hi - lo;

@@ -17,6 +17,11 @@ class SceneBuilder {
   // u x v.
   SceneBuilder& rectangle(const glm::dvec3& origin, const glm::dvec3& u, const glm::dvec3& v,
                           int material, Role role = Role::Interior, const std::string& name = "");
+  // The rectangle origin + [0,1]u + [0,1]v (front u x v) less the hole [a0,a1] x [b0,b1] (in
+  // fractions of u and v), as up to eight rectangles; the hole itself is not added.
+  SceneBuilder& rectangleWithHole(const glm::dvec3& origin, const glm::dvec3& u,
+                                  const glm::dvec3& v, double a0, double a1, double b0, double b1,
+                                  int material, Role role = Role::Interior);
   // Axis-aligned box [lo, hi] with its faces' fronts facing inwards.
   SceneBuilder& boxInside(const glm::dvec3& lo, const glm::dvec3& hi, int material,
                           Role role = Role::Interior);

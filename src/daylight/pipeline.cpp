@@ -32,6 +32,21 @@ bool hasEmission(const Scene& scene, Role r) {
 }  // namespace
 
 SolveResult runSolve(const SolveRequest& request, Progress& progress) {
+  // Everything the user typed is checked before anything slow happens.
+  sky::makeDaylight(request.daylight);
+  if (!request.sensors_file.empty()) readPts(request.sensors_file);
+  progress.begin("loading " + request.scene_path);
+  Stopwatch clock;
+  Scene scene = loadGltf(request.scene_path);
+  progress.end(std::to_string(scene.triangleCount()) + " triangles");
+  SolveResult result = solveScene(std::move(scene), request, progress);
+  result.timings.insert(result.timings.begin(), {"load", clock.seconds() - result.total_seconds});
+  result.total_seconds = clock.seconds();
+  return result;
+}
+
+SolveResult solveScene(Scene scene_in, const SolveRequest& request, Progress& progress,
+                       std::vector<Sensor> sensors) {
   Stopwatch total;
   SolveResult result;
   Stopwatch clock;
@@ -39,28 +54,25 @@ SolveResult runSolve(const SolveRequest& request, Progress& progress) {
     result.timings.push_back({name, clock.seconds()});
     clock.restart();
   };
-
-  // Everything the user typed is checked before anything slow happens.
   result.daylight = sky::makeDaylight(request.daylight);
+  result.sensors = std::move(sensors);
   if (!request.sensors_file.empty()) {
-    result.sensors = readPts(request.sensors_file);
-    result.pts_count = result.sensors.size();
+    const auto pts = readPts(request.sensors_file);
+    result.sensors.insert(result.sensors.end(), pts.begin(), pts.end());
   }
+  result.pts_count = result.sensors.size();
   record("sky");
-
-  progress.begin("loading " + request.scene_path);
-  result.scene = loadGltf(request.scene_path);
-  progress.end(std::to_string(result.scene.triangleCount()) + " triangles");
+  result.scene = std::move(scene_in);
   const Scene& scene = result.scene;
   const bool daylit = result.daylight.sky != nullptr;
   const bool transitions = hasRole(scene, Role::Window) || hasRole(scene, Role::Opening);
   if (daylit && !transitions) {
-    throw InputError(request.scene_path, "",
+    throw InputError(scene.file, "",
                      "a daylight sky needs a window or opening (a transition surface) and the "
                      "scene has none; use --sky none for luminous surfaces only");
   }
   if (daylit && !hasRole(scene, Role::Interior)) {
-    throw InputError(request.scene_path, "",
+    throw InputError(scene.file, "",
                      "a daylight sky needs interior surfaces and the scene has none");
   }
   if (!daylit && !hasEmission(scene, Role::Interior) && !hasEmission(scene, Role::Exterior)) {
@@ -72,7 +84,7 @@ SolveResult runSolve(const SolveRequest& request, Progress& progress) {
                           result.grid->sensors.end());
   }
   result.warnings.insert(result.warnings.end(), scene.warnings.begin(), scene.warnings.end());
-  record("load");
+  record("checks");
 
   progress.begin("meshing");
   result.mesh = buildMesh(scene, request.mesh);

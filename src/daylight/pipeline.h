@@ -63,4 +63,9 @@ struct SolveResult {
 // InternalError when the work cannot be done.
 SolveResult runSolve(const SolveRequest& request, Progress& progress);
 
+// The same for a scene already in memory (request.scene_path is then only a name for messages);
+// `sensors` are solved in addition to request.sensors_file and the grid, before them.
+SolveResult solveScene(Scene scene, const SolveRequest& request, Progress& progress,
+                       std::vector<Sensor> sensors = {});
+
 }  // namespace dayflux

@@ -29,6 +29,36 @@ bool HemicubeIntegrator::rayReaches(const std::vector<uint32_t>& ids, const glm:
   return t < 0 || t >= distance * (1 - 1e-4) - 1e-7;
 }
 
+double HemicubeIntegrator::exactIfUnoccluded(const std::vector<uint32_t>& ids,
+                                             const glm::dvec3& eye, const Frame& frame,
+                                             uint32_t j) const {
+  const Element& e = mesh_.elements[j];
+  glm::dvec3 corner[4];
+  for (int k = 0; k < e.corners; ++k) {
+    corner[k] = mesh_.corner(e, k);
+    if (glm::dot(corner[k] - eye, frame.n) <= 0) return -1;  // crosses the horizon
+  }
+  // Probe rays to the centre and to points 95 % of the way to each corner.
+  for (int k = -1; k < e.corners; ++k) {
+    const glm::dvec3 target = k < 0 ? e.centroid : e.centroid + 0.95 * (corner[k] - e.centroid);
+    const glm::dvec3 to = target - eye;
+    const double r = glm::length(to);
+    const glm::dvec3 dir = to / r;
+    const int cell = layout_.cellOf(frame.toLocal(dir));
+    if (cell < 0 || !rayReaches(ids, eye, dir, r, j, cell)) return -1;
+  }
+  // Lambert's contour integral over the element's edges.
+  double sum = 0;
+  for (int k = 0; k < e.corners; ++k) {
+    const glm::dvec3 a = corner[k] - eye, b = corner[(k + 1) % e.corners] - eye;
+    const glm::dvec3 c = glm::cross(a, b);
+    const double len = glm::length(c);
+    if (len <= 0) continue;
+    sum += std::atan2(len, glm::dot(a, b)) * glm::dot(frame.n, c) / len;
+  }
+  return std::abs(sum) / (2 * kPiValue);
+}
+
 const std::vector<HemicubeShare>& HemicubeIntegrator::integrate(
     const std::vector<uint32_t>& ids, const glm::dvec3& eye, const Frame& frame,
     RoleMask accept_roles, const std::vector<glm::dvec3>* weights, glm::dvec3* empty) {
@@ -71,36 +101,44 @@ const std::vector<HemicubeShare>& HemicubeIntegrator::integrate(
   if (empty) *empty = empty_sum;
 
   shares_.clear();
+  fallback_.clear();
+  last_ray_count_ = 0;
   auto facing = [&](uint32_t j) {
     const Element& e = mesh_.elements[j];
     return glm::dot(e.normal, eye - e.centroid) > 0;
   };
-  for (uint32_t j : touched_) {
-    if (accepts(j) && facing(j) &&
-        (!hybrid_.enabled || cells_[j] >= uint32_t(hybrid_.threshold_cells))) {
-      shares_.push_back({j, sum_[j]});
+  auto cellShare = [&](uint32_t j) {
+    if (hybrid_.exact_unoccluded && sum_ff_[j] > 0) {
+      const double exact = exactIfUnoccluded(ids, eye, frame, j);
+      if (exact >= 0) {
+        shares_.push_back({j, sum_[j] * (exact / sum_ff_[j])});
+        return;
+      }
     }
-  }
-
-  last_ray_count_ = 0;
-  if (hybrid_.enabled) {
-    // Small elements: every accepted element facing the eye with fewer cells than the
-    // threshold, including those that no cell centre happened to fall on.
-    const size_t first_ray = shares_.size();
+    shares_.push_back({j, sum_[j]});
+  };
+  if (!hybrid_.enabled) {
+    for (uint32_t j : touched_) {
+      if (accepts(j) && facing(j)) cellShare(j);
+    }
+  } else {
+    // Which elements are small is decided from their expected number of cells (the analytic
+    // form factor over the delta form factor of the cell they lie in), not from the cells they
+    // happened to get: choosing by the measured count would put the over-counted elements on one
+    // side of the threshold and the under-counted on the other, and bias both.
+    std::vector<HemicubeShare>& rays = ray_shares_;
+    rays.clear();
     double cells_total = 0, rays_total = 0;
-    fallback_.clear();
-    // Patch by patch, so a patch turned away from the eye (all its elements are coplanar) or
-    // of a role that does not receive is passed over at once.
     for (uint32_t p = 0; p < mesh_.patches.size(); ++p) {
       const Patch& patch = mesh_.patches[p];
       const Element& first = mesh_.elements[patch.first_element];
       if (!accepts(patch.first_element)) continue;
+      // All elements of a patch share its plane: a patch turned away is passed over at once.
       if (glm::dot(first.normal, eye - patch.centroid) <= 0 &&
           glm::dot(first.normal, eye - first.centroid) <= 0) {
         continue;
       }
       for (uint32_t j = patch.first_element; j < patch.first_element + patch.element_count; ++j) {
-        if (cells_[j] >= uint32_t(hybrid_.threshold_cells)) continue;
         const Element& e = mesh_.elements[j];
         const glm::dvec3 to = e.centroid - eye;
         const double r2 = glm::dot(to, to);
@@ -115,20 +153,30 @@ const std::vector<HemicubeShare>& HemicubeIntegrator::integrate(
           continue;
         }
         const int cell = layout_.cellOf(frame.toLocal(dir));
-        cells_total += sum_ff_[j];
-        if (!rayReaches(ids, eye, dir, r, j, cell)) continue;
         // Point-to-disc form factor: the analytic value for a small element, finite as r -> 0.
         const double ff = cos_eye * cos_element * e.area / (kPiValue * r2 + e.area);
+        if (ff >= hybrid_.threshold_cells * dff[size_t(cell)]) {
+          if (cells_[j] > 0) cellShare(j);
+          continue;
+        }
+        cells_total += sum_ff_[j];
+        if (!rayReaches(ids, eye, dir, r, j, cell)) continue;
         rays_total += ff;
         const glm::dvec3 w = weights ? (*weights)[size_t(cell)] : glm::dvec3(1);
-        shares_.push_back({j, w * ff});
+        rays.push_back({j, w * ff});
       }
     }
-    last_ray_count_ = shares_.size() - first_ray;
-    if (rays_total > 0 && cells_total > 0) {
-      const double scale = cells_total / rays_total;
-      for (size_t s = first_ray; s < shares_.size(); ++s) shares_[s].value *= scale;
+    // The rays' total over the small elements is scaled to their cells' total, so a shooting
+    // hemicube still hands out exactly what it covers. A measurement keeps the analytic values:
+    // there the cells' total only adds the outline's quantisation back.
+    const double scale = !hybrid_.exact_unoccluded && rays_total > 0 && cells_total > 0
+                             ? cells_total / rays_total
+                             : 1.0;
+    for (auto& r : rays) {
+      r.value *= scale;
+      shares_.push_back(r);
     }
+    last_ray_count_ = rays.size();
     shares_.insert(shares_.end(), fallback_.begin(), fallback_.end());
   }
 

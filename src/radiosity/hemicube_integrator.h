@@ -20,6 +20,12 @@ namespace dayflux {
 struct HybridOptions {
   bool enabled = true;
   int threshold_cells = 128;
+  // For a measurement (a sensor), large elements too are credited analytically when they are in
+  // full view: rays to their centre and to points near each corner all reach them. Their cells
+  // then only give the mean of the weights over the element, and the edge cells' in-or-out
+  // quantisation (up to a percent or two) disappears; small elements keep their rays' values
+  // unscaled. Off for shooting, where the cells' exact total (energy conservation) matters more.
+  bool exact_unoccluded = false;
 };
 
 // One element's share of a hemicube.
@@ -50,6 +56,10 @@ class HemicubeIntegrator {
  private:
   bool rayReaches(const std::vector<uint32_t>& ids, const glm::dvec3& eye, const glm::dvec3& dir,
                   double distance, uint32_t element, int cell) const;
+  // The exact form factor from the eye to element j if the element is wholly in view, else a
+  // negative value.
+  double exactIfUnoccluded(const std::vector<uint32_t>& ids, const glm::dvec3& eye,
+                           const Frame& frame, uint32_t j) const;
 
   const HemicubeLayout& layout_;
   const ItemScene& items_;
@@ -61,6 +71,7 @@ class HemicubeIntegrator {
   std::vector<uint32_t> touched_;
   std::vector<HemicubeShare> shares_;
   std::vector<HemicubeShare> fallback_;
+  std::vector<HemicubeShare> ray_shares_;
   size_t last_ray_count_ = 0;
 };
 

@@ -2,8 +2,15 @@
 
 namespace dayflux {
 
+namespace {
+HybridOptions measuring(HybridOptions h) {
+  h.exact_unoccluded = h.enabled;
+  return h;
+}
+}  // namespace
+
 SensorMeter::SensorMeter(ItemScene& scene, int resolution, HybridOptions hybrid)
-    : scene_(scene), layout_(resolution), integrator_(layout_, scene, hybrid) {}
+    : scene_(scene), layout_(resolution), integrator_(layout_, scene, measuring(hybrid)) {}
 
 SensorReading SensorMeter::measure(const Sensor& sensor, const std::vector<glm::dvec3>& exitance,
                                    OutsideView* outside) {

@@ -1,0 +1,20 @@
+#pragma once
+// What dayflux itself reads from glTF `extras`: the role tag extras.dayflux.role, which nodes,
+// meshes and materials may carry (INTERFACE.md section 1). Parsed in one place so that all three
+// accept and refuse the same things; which of them wins is the loader's business.
+#include <tiny_gltf.h>
+
+#include <optional>
+#include <string>
+
+#include "scene/gltf_diagnostics.h"
+#include "scene/scene.h"
+
+namespace dayflux::gltf {
+
+// The role in `extras` of the element named `owner` (e.g. "nodes[3]"); nullopt when there is
+// none. Anything but one of the four role names is an InputError.
+std::optional<Role> roleFrom(const tinygltf::Value& extras, const std::string& owner,
+                             const Diagnostics& diag);
+
+}  // namespace dayflux::gltf
