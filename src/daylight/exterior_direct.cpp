@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "daylight/projection_tiles.h"
+#include "daylight/projection_probes.h"
 #include "sky/tregenza.h"
 
 namespace dayflux {
@@ -44,39 +45,36 @@ void projectDirectional(ItemScene& items, const glm::dvec3& to_source, double no
       if (items.isElement(id)) ++cells[id - 1];
     }
   }
-  const double cell_flux = normal_illuminance * cell_size * cell_size;
-  const uint32_t threshold = options.hybrid.enabled ? uint32_t(options.hybrid.threshold_cells) : 0;
-  // Large elements: their cells. Small ones: a ray through the centre, scaled as a group to
-  // the flux their cells received (the same rule as the hemicube's hybrid step).
-  double small_cells = 0, small_rays = 0;
-  std::vector<std::pair<uint32_t, double>> rays;
+  // Is element j what the light meets first at point q on it?
+  auto litAt = [&](uint32_t j, const glm::dvec3& point) {
+    const glm::dvec3 q = plane.project(point);
+    int tile, cell;
+    if (!plane.cellAt(q.x, q.y, tile, cell)) return false;
+    const uint32_t seen = tile_ids[size_t(tile)][size_t(cell)];
+    if (seen == 0 || seen == j + 1) return true;
+    const ItemPlane& k = items.plane(seen);
+    const double denom = glm::dot(k.normal, plane.forward());
+    if (std::abs(denom) < 1e-12) return true;
+    const glm::dvec3 start = plane.origin() + q.x * plane.right() + q.y * plane.up();
+    return glm::dot(k.normal, k.point - start) / denom >= q.z * (1 - 1e-6) - 1e-6;
+  };
+  const double cell_area = cell_size * cell_size;
+  const double threshold = options.hybrid.enabled ? options.hybrid.threshold_cells : 0;
   for (uint32_t j : facing) {
     const Element& e = mesh.elements[j];
-    if (cells[j] >= threshold) {
-      if (cells[j] > 0) deliver(j, cells[j] * cell_flux);
-      continue;
+    const double projected = e.area * glm::dot(e.normal, source);
+    const ProbeResult probes = probeElement(mesh, e, [&](const glm::dvec3& q) { return litAt(j, q); });
+    if (probes == ProbeResult::AllLit) {
+      // In full light: the exact projected area, free of the cells' quantisation.
+      deliver(j, normal_illuminance * projected);
+    } else if (projected < threshold * cell_area) {
+      // Too small for the cells (the hybrid step): all or nothing by the ray through its centre.
+      if (probes == ProbeResult::CentreLit) deliver(j, normal_illuminance * projected);
+    } else if (cells[j] > 0) {
+      // Partly shaded: the cells it covers.
+      deliver(j, std::min(projected, cells[j] * cell_area) * normal_illuminance);
     }
-    small_cells += cells[j] * cell_flux;
-    const glm::dvec3 q = plane.project(e.centroid);
-    int tile, cell;
-    if (!plane.cellAt(q.x, q.y, tile, cell)) continue;
-    const uint32_t seen = tile_ids[size_t(tile)][size_t(cell)];
-    bool visible = seen == 0 || seen == j + 1;
-    if (!visible) {
-      const ItemPlane& k = items.plane(seen);
-      const double denom = glm::dot(k.normal, plane.forward());
-      const double t_k = std::abs(denom) < 1e-12
-                             ? 1e300
-                             : glm::dot(k.normal, k.point - plane.origin()) / denom;
-      visible = t_k >= q.z * (1 - 1e-6) - 1e-6;
-    }
-    if (!visible) continue;
-    const double flux = normal_illuminance * e.area * glm::dot(e.normal, source);
-    small_rays += flux;
-    rays.emplace_back(j, flux);
   }
-  const double scale = small_rays > 0 && small_cells > 0 ? small_cells / small_rays : 1.0;
-  for (const auto& [j, flux] : rays) deliver(j, flux * scale);
 }
 
 size_t shineOnExterior(ItemScene& items, const sky::DaylightConditions& daylight,

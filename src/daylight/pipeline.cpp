@@ -145,7 +145,8 @@ SolveResult solveScene(Scene scene_in, const SolveRequest& request, Progress& pr
     for (const auto& s : result.sensors) points.push_back(s.position);
     sun = std::make_unique<SunBeam>(items, optics,
                                     orientation.toScene(result.daylight.sun.direction()),
-                                    result.daylight.sun.direct_normal, points, projection);
+                                    result.daylight.sun.direct_normal, points, projection,
+                                    roleBit(Role::Interior));
     result.sun_flux = sun->deliver(interior);
     result.transmitted_flux += result.sun_flux;
     result.projections += sun->projections();

@@ -24,113 +24,162 @@ std::vector<glm::dvec3> beamPoints(const Mesh& mesh, const std::vector<glm::dvec
   }
   return points;
 }
+
+// Probe points of an element: its centre and points 95 % of the way to each corner.
+int probesOf(const Mesh& mesh, const Element& e, glm::dvec3 out[5]) {
+  out[0] = e.centroid;
+  for (int k = 0; k < e.corners; ++k) out[1 + k] = e.centroid + 0.95 * (mesh.corner(e, k) - e.centroid);
+  return 1 + e.corners;
+}
 }  // namespace
 
 SunBeam::SunBeam(ItemScene& items, TransitionOptics& optics, const glm::dvec3& to_sun,
-                 double normal_illuminance, const std::vector<glm::dvec3>& extra_points,
-                 const ProjectionOptions& options)
-    : items_(items),
-      optics_(optics),
-      to_sun_(glm::normalize(to_sun)),
-      normal_illuminance_(normal_illuminance),
-      options_(options),
-      plane_(-to_sun_, items.boundsLow(), items.boundsHigh(), beamPoints(items.mesh(), extra_points),
-             items.mesh().element_size / options.cells_per_element, options.max_tile) {
-  const DrawSet outside{roleBit(Role::Window) | roleBit(Role::Opening),
-                        roleBit(Role::Interior) | roleBit(Role::Exterior)};
-  const DrawSet inside{roleBit(Role::Interior), 0};
-  outside_.resize(plane_.tiles().size());
-  inside_.resize(plane_.tiles().size());
-  const double cell = plane_.cellSize();
-  for (size_t t = 0; t < plane_.tiles().size(); ++t) {
-    const ProjectionTile& tile = plane_.tiles()[t];
-    const double u1 = tile.u0 + tile.width * cell, v1 = tile.v0 + tile.height * cell;
-    items.renderParallel(plane_.origin(), plane_.right(), plane_.up(), plane_.forward(), tile.u0,
-                         u1, tile.v0, v1, plane_.depth(), tile.width, tile.height, outside,
-                         outside_[t]);
-    items.renderParallel(plane_.origin(), plane_.right(), plane_.up(), plane_.forward(), tile.u0,
-                         u1, tile.v0, v1, plane_.depth(), tile.width, tile.height, inside,
-                         inside_[t]);
-  }
-}
-
-double SunBeam::depthOf(uint32_t id, double u, double v) const {
-  const ItemPlane& k = items_.plane(id);
-  const glm::dvec3 p = plane_.origin() + u * plane_.right() + v * plane_.up();
-  const double denom = glm::dot(k.normal, plane_.forward());
-  if (std::abs(denom) < 1e-12) return 1e300;
-  return glm::dot(k.normal, k.point - p) / denom;
-}
-
-double SunBeam::deliver(RadiositySolver& interior) {
-  const Mesh& mesh = items_.mesh();
-  const double cell = plane_.cellSize();
-  const double cell_flux = normal_illuminance_ * cell * cell;
-  std::vector<glm::dvec3> flux(mesh.elements.size(), glm::dvec3(0));
-  std::vector<uint32_t> cells(mesh.elements.size(), 0);
-  auto litThrough = [&](uint32_t window_id, const glm::dvec3& q, double receiver_depth,
-                        glm::dvec3& t) {
-    if (!items_.isElement(window_id)) return false;
-    const Element& w = mesh.elements[window_id - 1];
+                 double normal_illuminance, const std::vector<glm::dvec3>& points,
+                 const ProjectionOptions& options, RoleMask receiver_roles)
+    : items_(items), to_sun_(glm::normalize(to_sun)), normal_illuminance_(normal_illuminance) {
+  const Mesh& mesh = items.mesh();
+  const double cell = mesh.element_size / (2 * options.cells_per_element);
+  const ProjectionPlane plane(-to_sun_, items.boundsLow(), items.boundsHigh(),
+                              beamPoints(mesh, points), cell, options.max_tile);
+  auto depthOf = [&](uint32_t id, const glm::dvec3& q) {
+    const ItemPlane& k = items.plane(id);
+    const glm::dvec3 p = plane.origin() + q.x * plane.right() + q.y * plane.up();
+    const double denom = glm::dot(k.normal, plane.forward());
+    if (std::abs(denom) < 1e-12) return 1e300;
+    return glm::dot(k.normal, k.point - p) / denom;
+  };
+  // The transmittance of a transition element the sun meets from outside, before `depth`.
+  auto through = [&](uint32_t id, const glm::dvec3& q, double depth, glm::dvec3& t) {
+    if (!items.isElement(id)) return false;
+    const Element& w = mesh.elements[id - 1];
     if (!isTransition(w.role)) return false;
     const double cos_w = -glm::dot(w.normal, to_sun_);
     if (cos_w <= 0) return false;  // the sun is on the room's side of this transition
-    if (depthOf(window_id, q.x, q.y) > receiver_depth) return false;
-    t = optics_.transmittance(w, cos_w);
+    if (depthOf(id, q) > depth) return false;
+    t = optics.transmittance(w, cos_w);
     return true;
   };
-  for (size_t ti = 0; ti < plane_.tiles().size(); ++ti) {
-    const ProjectionTile& tile = plane_.tiles()[ti];
-    const auto& a = outside_[ti];
-    const auto& b = inside_[ti];
+
+  // Receivers and their probes; each probe (and each point) is settled by the tile it falls in.
+  std::vector<int> receiver_index(mesh.elements.size(), -1);
+  struct Probe {
+    uint32_t receiver;
+    glm::dvec3 q;  // plane coordinates and depth
+    int tile, cell;
+  };
+  std::vector<Probe> probes;
+  for (uint32_t j = 0; j < mesh.elements.size(); ++j) {
+    const Element& e = mesh.elements[j];
+    if (!((receiver_roles >> uint32_t(e.role)) & 1u) || glm::dot(e.normal, to_sun_) <= 0) continue;
+    receiver_index[j] = int(receivers_.size());
+    glm::dvec3 pts[5];
+    const int n = probesOf(mesh, e, pts);
+    for (int k = 0; k < n; ++k) {
+      Probe p{uint32_t(receivers_.size()), plane.project(pts[k]), -1, -1};
+      plane.cellAt(p.q.x, p.q.y, p.tile, p.cell);
+      probes.push_back(p);
+    }
+    receivers_.push_back(j);
+  }
+  element_flux_.assign(receivers_.size(), glm::dvec3(0));
+  std::vector<glm::dvec3> cell_flux(receivers_.size(), glm::dvec3(0));
+  std::vector<uint8_t> probe_lit(probes.size(), 0);
+  std::vector<glm::dvec3> centre_t(receivers_.size(), glm::dvec3(0));
+  struct PointProbe {
+    PointKey key;
+    glm::dvec3 q;
+    int tile, cell;
+  };
+  std::vector<PointProbe> point_probes;
+  for (const auto& p : points) {
+    PointProbe pp{{p.x, p.y, p.z}, plane.project(p), -1, -1};
+    plane.cellAt(pp.q.x, pp.q.y, pp.tile, pp.cell);
+    point_probes.push_back(pp);
+    points_[pp.key] = PointSun{};
+  }
+
+  const DrawSet outside{roleBit(Role::Window) | roleBit(Role::Opening),
+                        roleBit(Role::Interior) | roleBit(Role::Exterior)};
+  const DrawSet inside{roleBit(Role::Interior), 0};
+  std::vector<uint32_t> a, b;
+  const double beam_flux = normal_illuminance_ * cell * cell;
+  for (size_t ti = 0; ti < plane.tiles().size(); ++ti) {
+    const ProjectionTile& tile = plane.tiles()[ti];
+    const double u1 = tile.u0 + tile.width * cell, v1 = tile.v0 + tile.height * cell;
+    items.renderParallel(plane.origin(), plane.right(), plane.up(), plane.forward(), tile.u0, u1,
+                         tile.v0, v1, plane.depth(), tile.width, tile.height, outside, a);
+    items.renderParallel(plane.origin(), plane.right(), plane.up(), plane.forward(), tile.u0, u1,
+                         tile.v0, v1, plane.depth(), tile.width, tile.height, inside, b);
+    projections_ += 2;
+    // Cells: the beam through the transition onto the interior element behind it.
     for (int r = 0; r < tile.height; ++r) {
       for (int c = 0; c < tile.width; ++c) {
         const size_t idx = size_t(r) * tile.width + c;
-        const uint32_t j_id = b[idx];
-        if (!items_.isElement(j_id)) continue;
-        ++cells[j_id - 1];
-        const Element& j = mesh.elements[j_id - 1];
-        if (glm::dot(j.normal, to_sun_) <= 0 || !interior.receives(j_id - 1)) continue;
+        const uint32_t id = b[idx];
+        if (!items.isElement(id) || receiver_index[id - 1] < 0) continue;
         const glm::dvec3 q(tile.u0 + (c + 0.5) * cell, tile.v0 + (r + 0.5) * cell, 0);
         glm::dvec3 t;
-        if (litThrough(a[idx], q, depthOf(j_id, q.x, q.y), t)) flux[j_id - 1] += cell_flux * t;
+        if (through(a[idx], q, depthOf(id, q), t)) cell_flux[size_t(receiver_index[id - 1])] += beam_flux * t;
+      }
+    }
+    // Probes of receivers falling in this tile.
+    for (size_t k = 0; k < probes.size(); ++k) {
+      const Probe& p = probes[k];
+      if (p.tile != int(ti)) continue;
+      const uint32_t j = receivers_[p.receiver];
+      const uint32_t seen = b[size_t(p.cell)];
+      if (seen != 0 && seen != j + 1 && depthOf(seen, p.q) < p.q.z * (1 - 1e-6) - 1e-6) continue;
+      glm::dvec3 t;
+      if (!through(a[size_t(p.cell)], p.q, p.q.z, t)) continue;
+      probe_lit[k] = 1;
+      if (glm::length(mesh.elements[j].centroid - (plane.origin() + p.q.x * plane.right() +
+                                                    p.q.y * plane.up() + p.q.z * plane.forward())) < 1e-9) {
+        centre_t[p.receiver] = t;
+      }
+    }
+    // Sensor points in this tile.
+    for (const PointProbe& pp : point_probes) {
+      if (pp.tile != int(ti)) continue;
+      PointSun& s = points_[pp.key];
+      const uint32_t first = a[size_t(pp.cell)];
+      s.clear = first == 0 || depthOf(first, pp.q) >= pp.q.z;
+      glm::dvec3 t;
+      if (!s.clear && through(first, pp.q, pp.q.z, t)) {
+        // Through the transition: anything of the interior between it and the point shades it.
+        const uint32_t inner = b[size_t(pp.cell)];
+        if (inner == 0 || depthOf(inner, pp.q) >= pp.q.z - 1e-6) s.through = t;
       }
     }
   }
-  // Hybrid step for elements too small for the cells: one ray through the centre.
-  const uint32_t threshold =
-      options_.hybrid.enabled ? uint32_t(options_.hybrid.threshold_cells) : 0;
-  double small_cells = 0, small_rays = 0;
-  std::vector<std::pair<uint32_t, glm::dvec3>> rays;
+
+  // Per element: in full sun (every probe lit) the exact beam on its projected area; too small
+  // for the cells, its centre's ray decides; partly lit, the cells count.
+  const double threshold = options.hybrid.enabled ? options.hybrid.threshold_cells : 0;
+  size_t k = 0;
+  for (size_t r = 0; r < receivers_.size(); ++r) {
+    const Element& e = mesh.elements[receivers_[r]];
+    const int n = 1 + e.corners;
+    bool all = true;
+    for (int i = 0; i < n; ++i) all = all && probe_lit[k + size_t(i)];
+    const bool centre = probe_lit[k];
+    k += size_t(n);
+    const double projected = e.area * glm::dot(e.normal, to_sun_);
+    const bool small = projected < threshold * cell * cell;
+    if (all || (small && centre)) {
+      element_flux_[r] = normal_illuminance_ * projected * centre_t[r];
+    } else if (!small) {
+      element_flux_[r] = cell_flux[r];
+    }
+  }
+}
+
+double SunBeam::deliver(RadiositySolver& interior) const {
   double total = 0;
-  for (uint32_t j = 0; j < mesh.elements.size(); ++j) {
-    const Element& e = mesh.elements[j];
-    if (!interior.receives(j)) continue;
-    const double cos_j = glm::dot(e.normal, to_sun_);
-    if (cos_j <= 0) continue;
-    if (cells[j] >= threshold) {
-      if (photopic(flux[j]) > 0) {
-        interior.addIncident(j, flux[j]);
-        total += photopic(flux[j]);
-      }
-      continue;
-    }
-    small_cells += photopic(flux[j]);
-    const glm::dvec3 q = plane_.project(e.centroid);
-    int tile, cell_index;
-    if (!plane_.cellAt(q.x, q.y, tile, cell_index)) continue;
-    const uint32_t seen = inside_[size_t(tile)][size_t(cell_index)];
-    if (seen != 0 && seen != j + 1 && depthOf(seen, q.x, q.y) < q.z * (1 - 1e-6) - 1e-6) continue;
-    glm::dvec3 t;
-    if (!litThrough(outside_[size_t(tile)][size_t(cell_index)], q, q.z, t)) continue;
-    const glm::dvec3 f = normal_illuminance_ * e.area * cos_j * t;
-    small_rays += photopic(f);
-    rays.emplace_back(j, f);
-  }
-  const double scale = small_rays > 0 && small_cells > 0 ? small_cells / small_rays : 1.0;
-  for (const auto& [j, f] : rays) {
-    interior.addIncident(j, f * scale);
-    total += photopic(f * scale);
+  for (size_t r = 0; r < receivers_.size(); ++r) {
+    const double f = photopic(element_flux_[r]);
+    if (f <= 0) continue;
+    interior.addIncident(receivers_[r], element_flux_[r]);
+    total += f;
   }
   return total;
 }
@@ -138,20 +187,10 @@ double SunBeam::deliver(RadiositySolver& interior) {
 glm::dvec3 SunBeam::at(const glm::dvec3& p, const glm::dvec3& normal, bool outdoors) const {
   const double cos_p = glm::dot(normal, to_sun_);
   if (cos_p <= 0 || normal_illuminance_ <= 0) return glm::dvec3(0);
-  const glm::dvec3 q = plane_.project(p);
-  int tile, cell;
-  if (!plane_.cellAt(q.x, q.y, tile, cell)) return glm::dvec3(0);
-  const uint32_t first = outside_[size_t(tile)][size_t(cell)];
-  const bool clear = first == 0 || depthOf(first, q.x, q.y) >= q.z;
-  if (clear) return outdoors ? glm::dvec3(normal_illuminance_ * cos_p) : glm::dvec3(0);
-  if (!items_.isElement(first)) return glm::dvec3(0);
-  const Element& w = items_.mesh().elements[first - 1];
-  const double cos_w = -glm::dot(w.normal, to_sun_);
-  if (!isTransition(w.role) || cos_w <= 0) return glm::dvec3(0);
-  // Through the transition: anything of the interior between it and the point shades it.
-  const uint32_t inner = inside_[size_t(tile)][size_t(cell)];
-  if (inner != 0 && depthOf(inner, q.x, q.y) < q.z - 1e-6) return glm::dvec3(0);
-  return normal_illuminance_ * cos_p * optics_.transmittance(w, cos_w);
+  const auto it = points_.find(PointKey{p.x, p.y, p.z});
+  if (it == points_.end()) return glm::dvec3(0);
+  if (it->second.clear) return outdoors ? glm::dvec3(normal_illuminance_ * cos_p) : glm::dvec3(0);
+  return normal_illuminance_ * cos_p * it->second.through;
 }
 
 }  // namespace dayflux

@@ -5,6 +5,12 @@
 // only the interior elements. A cell whose first surface is a transition element hit from
 // outside lights the interior element the second shows behind it, through the glazing at the
 // sun's angle. Interior elements never see the sun any other way: no light leaks.
+//
+// The plane is drawn tile by tile and each tile forgotten once read, so memory stays bounded
+// while the cells can be fine (a twentieth of an element): the edge of a sun patch is only
+// as sharp as the cells. Elements in full sun (all probes lit) get the exact beam on their
+// projected area; elements too small for the cells are settled by the ray through their centre.
+#include <unordered_map>
 #include <vector>
 
 #include "daylight/exterior_direct.h"
@@ -17,29 +23,40 @@ namespace dayflux {
 class SunBeam {
  public:
   // `to_sun`: scene direction towards the sun; `normal_illuminance`: its direct normal lux.
-  // `extra_points`: further points the beam must cover (sensors).
+  // `points`: where direct sun will be asked for (sensors).
   SunBeam(ItemScene& items, TransitionOptics& optics, const glm::dvec3& to_sun,
-          double normal_illuminance, const std::vector<glm::dvec3>& extra_points,
-          const ProjectionOptions& options);
+          double normal_illuminance, const std::vector<glm::dvec3>& points,
+          const ProjectionOptions& options, RoleMask receivers);
 
   // Delivers the beam to the interior elements (receivers of `interior`); returns photopic lm.
-  double deliver(RadiositySolver& interior);
-  // Direct sun (RGB lux) on a point facing `normal`. Indoors only through a transition surface;
-  // `outdoors`: the point may also see the sun directly.
+  double deliver(RadiositySolver& interior) const;
+  // Direct sun (RGB lux) at one of the points given at construction, facing `normal`. Indoors
+  // only through a transition surface; `outdoors`: the point may also see the sun directly.
   glm::dvec3 at(const glm::dvec3& p, const glm::dvec3& normal, bool outdoors) const;
-  size_t projections() const { return 2 * plane_.tiles().size(); }
+  size_t projections() const { return projections_; }
 
  private:
-  // Distance along the beam to item `id`'s plane at plane coordinates (u, v).
-  double depthOf(uint32_t id, double u, double v) const;
+  struct PointSun {
+    bool clear = false;            // nothing between the point and the sun
+    glm::dvec3 through{0};         // transmittance when the sun reaches it through a transition
+  };
+  struct PointKey {
+    double x, y, z;
+    bool operator==(const PointKey&) const = default;
+  };
+  struct PointKeyHash {
+    size_t operator()(const PointKey& k) const {
+      return std::hash<double>()(k.x) ^ (std::hash<double>()(k.y) << 1) ^ (std::hash<double>()(k.z) << 2);
+    }
+  };
 
   ItemScene& items_;
-  TransitionOptics& optics_;
   glm::dvec3 to_sun_;
   double normal_illuminance_;
-  ProjectionOptions options_;
-  ProjectionPlane plane_;
-  std::vector<std::vector<uint32_t>> outside_, inside_;  // per tile: pass 1 and pass 2
+  size_t projections_ = 0;
+  std::vector<uint32_t> receivers_;       // interior elements facing the sun
+  std::vector<glm::dvec3> element_flux_;  // per receiver
+  std::unordered_map<PointKey, PointSun, PointKeyHash> points_;
 };
 
 }  // namespace dayflux
