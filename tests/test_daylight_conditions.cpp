@@ -347,7 +347,7 @@ TEST_CASE("daylight: perez overcast example (bin 1, no direct)") {
 // ---------------------------------------------------------------------------------------------
 // cie:N, uniform, none
 
-TEST_CASE("daylight: cie:N and uniform: 10 klx, no sun unless --direct-normal-lux") {
+TEST_CASE("daylight: cie:N without a sun, and uniform: 10 klx, no sun unless --direct-normal-lux") {
   for (const char* sky : {"cie:1", "cie:3", "cie:5", "uniform"}) {
     CAPTURE(sky);
     DaylightSpec s;
@@ -357,12 +357,13 @@ TEST_CASE("daylight: cie:N and uniform: 10 klx, no sun unless --direct-normal-lu
     CHECK(c.diffuse_horizontal == 10000);
     CHECK_FALSE(c.sun.up);
   }
-  DaylightSpec s = withSun("cie:12", 40, 180);
+  DaylightSpec s = withSun("uniform", 40, 180);
   DaylightConditions c = makeDaylight(s);
   CHECK(c.diffuse_horizontal == 10000);
   CHECK_FALSE(c.sun.up);
-  CHECK(c.sky->model().name() == "cie:12");
+  s.sky = "cie:12";
   s.direct_normal_lux = 70000;
+  s.diffuse_horizontal_lux = 10000;
   c = makeDaylight(s);
   REQUIRE(c.sun.up);
   CHECK(c.sun.direct_normal == 70000);
@@ -373,6 +374,22 @@ TEST_CASE("daylight: cie:N and uniform: 10 klx, no sun unless --direct-normal-lu
   s.diffuse_horizontal_lux = 25000;
   CHECK(makeDaylight(s).diffuse_horizontal == 25000);
   CHECK_NEAR(makeDaylight(s).sky->diffuseHorizontal(), 25000, 0);
+}
+
+TEST_CASE("daylight: cie:N with the sun up takes IES RP-21's level and sun for its group") {
+  // No date: the annual-mean extraterrestrial illuminance 127.5 klx (VALIDATION 2.4 formulas).
+  const double a = 40 * kDeg;
+  DaylightConditions c = makeDaylight(withSun("cie:12", 40, 180));
+  CHECK(c.sky->model().name() == "cie:12");
+  CHECK_NEAR(c.diffuse_horizontal, 1000 * (0.8 + 15.5 * std::sqrt(std::sin(a))), 1e-6);
+  REQUIRE(c.sun.up);
+  CHECK_NEAR(c.sun.direct_normal, 127500 * std::exp(-0.21 / std::sin(a)), 1e-6);
+  c = makeDaylight(withSun("cie:8", 40, 180));
+  CHECK_NEAR(c.diffuse_horizontal, 1000 * (0.3 + 45.0 * std::sin(a)), 1e-6);
+  CHECK_NEAR(c.sun.direct_normal, 127500 * std::exp(-0.80 / std::sin(a)), 1e-6);
+  c = makeDaylight(withSun("cie:2", 40, 180));
+  CHECK_NEAR(c.diffuse_horizontal, 1000 * (0.3 + 21.0 * std::sin(a)), 1e-6);
+  CHECK_FALSE(c.sun.up);
 }
 
 TEST_CASE("daylight: --sky none") {

@@ -102,9 +102,10 @@ sensors:
 accuracy and speed:
   --element-size M           target element edge length (default: chosen from the scene)
   --exterior-element-size M  the same for exterior surfaces
-  --patch-size M             size of the shooting patches (default 3 elements)
+  --window-element-size M    the same for windows and openings (default: about 600 in all)
+  --patch-size M             size of the shooting patches (default 1 m or 3 elements)
   --hemicube N               shooting hemicube resolution (default 256)
-  --sensor-hemicube N        sensor hemicube resolution (default 512)
+  --sensor-hemicube N        sensor hemicube resolution (default 256)
   --window-hemicube N        window transfer hemicube resolution (default: --hemicube)
   --tolerance F              stop when unshot flux < F of the flux put in (default 0.01)
   --hybrid-cells N           elements under N hemicube cells are settled by a ray (default 128)
@@ -174,6 +175,7 @@ Parsed parseArguments(const std::vector<std::string>& args) {
       {"--grid", [&](auto& o, auto& v) { r.grid = parseGridSpec(v, o); }},
       {"--element-size", [&](auto& o, auto& v) { r.mesh.element_size = inRange(parseNumber(v, o), 0.001, 100, o, " m"); }},
       {"--exterior-element-size", [&](auto& o, auto& v) { r.mesh.exterior_element_size = inRange(parseNumber(v, o), 0.001, 1000, o, " m"); }},
+      {"--window-element-size", [&](auto& o, auto& v) { r.mesh.transition_element_size = inRange(parseNumber(v, o), 0.001, 100, o, " m"); }},
       {"--patch-size", [&](auto& o, auto& v) { r.mesh.patch_size = inRange(parseNumber(v, o), 0.001, 1000, o, " m"); }},
       {"--hemicube", [&](auto& o, auto& v) { r.solver.hemicube = int(inRange(parseInteger(v, o), 8, 4096, o)); }},
       {"--sensor-hemicube", [&](auto& o, auto& v) { r.sensor_hemicube = int(inRange(parseInteger(v, o), 8, 4096, o)); }},

@@ -99,9 +99,12 @@ size_t shineOnExterior(ItemScene& items, const sky::DaylightConditions& daylight
                        deliver);
     ++drawn;
   }
+  // Each patch shines as one beam along its luminance-weighted mean direction (see
+  // PatchLuminance::vector), so planes that see a whole patch get exactly its light.
   for (size_t p = 0; p < patches.size(); ++p) {
-    if (luminance[p].integral > 0) {
-      projectDirectional(items, orientation.toScene(patches[p].centre), luminance[p].integral,
+    const double e = glm::length(luminance[p].vector);
+    if (e > 0) {
+      projectDirectional(items, orientation.toScene(luminance[p].vector / e), e,
                          roleBit(Role::Exterior), draw, cell, options, deliver);
       ++drawn;
     }
@@ -110,11 +113,14 @@ size_t shineOnExterior(ItemScene& items, const sky::DaylightConditions& daylight
   if (daylight.ground_luminance > 0) {
     // The virtual ground: an inverted dome of uniform luminance, the sky patches mirrored
     // below the horizon.
+    const sky::Sky unit(std::shared_ptr<const sky::SkyModel>(sky::makeSkyModel("uniform", 0, 0)),
+                        kPiValue);
+    const auto solid = sky::integratePatches(unit, patches);
     for (size_t p = 0; p < patches.size(); ++p) {
-      sky::Enu d = patches[p].centre;
+      sky::Enu d = solid[p].vector;
       d.z = -d.z;
-      projectDirectional(items, orientation.toScene(d),
-                         daylight.ground_luminance * patches[p].solid_angle,
+      const double e = daylight.ground_luminance * glm::length(d);
+      projectDirectional(items, orientation.toScene(glm::normalize(d)), e,
                          roleBit(Role::Exterior), draw, cell, options, deliver);
       ++drawn;
       if (progress) progress->update(double(1 + patches.size() + p));

@@ -24,7 +24,7 @@ struct SolveRequest {
   double north = 0;  // --north, degrees
   MeshOptions mesh;
   SolverOptions solver;             // hemicube, tolerance, hybrid
-  int sensor_hemicube = 512;        // the virtual photometers' resolution
+  int sensor_hemicube = 256;        // the virtual photometers' resolution
   int window_hemicube = 0;          // 0: the solver's
   double projection_cells = 10;     // projection cells per element edge
   FresnelModel fresnel = FresnelModel::Exact;

@@ -17,7 +17,15 @@ WindowTransferStats transferThroughWindows(ItemScene& items, OutsideLuminance& o
                                            Progress* progress) {
   WindowTransferStats stats;
   const Mesh& mesh = items.mesh();
+  // Gathering outside may use a coarser hemicube than the interior shot: each inward cell
+  // takes the outward cell that holds its reversed direction.
   const HemicubeLayout layout(resolution);
+  const HemicubeLayout& inward = interior.layout();
+  std::vector<uint32_t> outward_cell(inward.cellCount());
+  for (size_t c = 0; c < outward_cell.size(); ++c) {
+    const glm::dvec3 d = inward.localDirection(c);
+    outward_cell[c] = uint32_t(layout.cellOf({-d.x, d.y, d.z}));
+  }
   // Looking out, exterior elements are seen with their exitance; the interior and the glazing
   // only occlude, so they are drawn as their original triangles.
   const DrawSet out_draw{roleBit(Role::Exterior),
@@ -28,7 +36,7 @@ WindowTransferStats transferThroughWindows(ItemScene& items, OutsideLuminance& o
   }
   if (progress) progress->begin("window transfer", double(transitions.size()));
   std::vector<uint32_t> ids;
-  std::vector<glm::dvec3> gathered(layout.cellCount()), weights(layout.cellCount());
+  std::vector<glm::dvec3> gathered(layout.cellCount()), weights(inward.cellCount());
   for (size_t n = 0; n < transitions.size(); ++n) {
     const Element& w = mesh.elements[transitions[n]];
     const Frame in = Frame::fromNormal(w.normal);
@@ -52,11 +60,10 @@ WindowTransferStats transferThroughWindows(ItemScene& items, OutsideLuminance& o
     }
     // Reversed: the inward cell c carries what the outward mirrored cell gathered, through the
     // glass at that cell's angle. Flux into a cell is pi L T A dF.
-    const std::vector<glm::dvec3>& t = optics.cellTable(w, layout);
+    const std::vector<glm::dvec3>& t = optics.cellTable(w, inward);
     bool any = false;
     for (size_t c = 0; c < weights.size(); ++c) {
-      const size_t m = layout.mirroredCell(c);
-      weights[c] = kPiValue * w.area * gathered[m] * t[c];
+      weights[c] = kPiValue * w.area * gathered[outward_cell[c]] * t[c];
       any = any || weights[c].x > 0 || weights[c].y > 0 || weights[c].z > 0;
     }
     stats.hemicubes += 1;

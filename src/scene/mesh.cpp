@@ -350,10 +350,11 @@ class Mesher {
 
 Mesh buildMesh(const Scene& scene, const MeshOptions& options) {
   Mesh mesh;
-  double inside_area = 0, outside_area = 0;
+  double inside_area = 0, outside_area = 0, transition_area = 0;
   for (const auto& s : scene.surfaces) {
     for (const auto& t : s.triangles) {
       (s.role == Role::Exterior ? outside_area : inside_area) += triangleArea(t);
+      if (isTransition(s.role)) transition_area += triangleArea(t);
     }
   }
   // Defaults aim at ~12 000 elements inside and ~3 000 outside, which keeps a default solve to
@@ -368,6 +369,12 @@ Mesh buildMesh(const Scene& scene, const MeshOptions& options) {
       options.exterior_element_size > 0
           ? options.exterior_element_size
           : std::max(mesh.element_size, choose(outside_area, 3000, 0.1, 20.0));
+  // Each transition element costs two hemicubes (gather outside, shoot inside): about 600 of
+  // them keep the transfer to seconds while staying small point sources seen from the room.
+  mesh.transition_element_size =
+      options.transition_element_size > 0
+          ? options.transition_element_size
+          : std::clamp(std::sqrt(transition_area / 600), mesh.element_size, 4 * mesh.element_size);
   mesh.patch_size = options.patch_size > 0 ? options.patch_size
                                            : std::max(3 * mesh.element_size, 1.0);
 
@@ -376,7 +383,9 @@ Mesh buildMesh(const Scene& scene, const MeshOptions& options) {
     const Surface& s = scene.surfaces[si];
     const Material& m = scene.materials.at(size_t(s.material));
     const bool outside = s.role == Role::Exterior;
-    const double size = outside ? mesh.exterior_element_size : mesh.element_size;
+    const double size = outside                 ? mesh.exterior_element_size
+                        : isTransition(s.role) ? mesh.transition_element_size
+                                               : mesh.element_size;
     double psize = std::max(size, outside ? std::max(3 * size, mesh.patch_size) : mesh.patch_size);
     // A light source's patches are its point sources for the direct light, the part of the
     // solution people look at most: pieces of at most 0.25 m keep the point-source error on a

@@ -19,6 +19,7 @@ namespace dayflux {
 struct MeshOptions {
   double element_size = 0;           // target edge length, m; 0: chosen from the scene
   double exterior_element_size = 0;  // 0: chosen (coarser than the interior)
+  double transition_element_size = 0;  // windows and openings; 0: chosen (about 600 in all)
   double patch_size = 0;             // 0: about a metre (indirect light is smooth)
   size_t max_elements = 5'000'000;   // an absurd request fails with a message
 };
@@ -66,6 +67,7 @@ struct Mesh {
   std::vector<Patch> patches;
   double element_size = 0;           // what was used
   double exterior_element_size = 0;
+  double transition_element_size = 0;
   double patch_size = 0;
 
   std::vector<uint32_t> triangle_tables;

@@ -240,8 +240,9 @@ double genskyClearZenithLuminance(double sun_altitude, double turbidity) {
 //  - No sun position: fine for the skies whose shape ignores the sun (uniform, cie-overcast,
 //    iesna-overcast, cie:1/3/5); their level is then the 10 klx reference. Any other sky is an
 //    InputError on --sky.
-//  - uniform and cie:N: 10 klx unless --diffuse-horizontal-lux; no sun unless
-//    --direct-normal-lux (the CIE general sky defines relative luminance only).
+//  - uniform: 10 klx unless --diffuse-horizontal-lux; no sun unless --direct-normal-lux.
+//  - cie:N with the sun up: IES RP-21's level and sun for the type's group (1-5 overcast, 6-10
+//    partly cloudy, 11-15 clear); without a sun position, 10 klx and no sun.
 //  - IES skies without a date: the annual-mean extraterrestrial illuminance, 127.5 klx (the
 //    result does not hinge on a hidden day). Perez without a date: E0 = 1.
 //  - cie-clear: gensky's zenith luminance for the sky, the IES RP-21 clear-sky Edn for the sun.
@@ -376,11 +377,23 @@ DaylightConditions makeDaylight(const DaylightSpec& spec) {
   } else if (name == "iesna-overcast") {
     // Without a sun the RP-21 formula has no altitude to work from: the 10 klx reference level.
     if (sun.known || spec.diffuse_horizontal_lux) ies(IesSky::Overcast, "");
+  } else if (name.rfind("cie:", 0) == 0 && sun_up) {
+    // The CIE general sky standardises relative luminance only. With a sun above the horizon a
+    // designer asking for a clear type expects the sunlit room, so the level and the sun come
+    // from IES RP-21's availability for the type's group (ISO 15469's descriptions: 1-5
+    // overcast, 6-10 intermediate, 11-15 clear). Without a sun position it stays the 10 klx
+    // reference with no sun.
+    const int type = std::stoi(name.substr(4));
+    if (type <= 5) {
+      ies(IesSky::Overcast, "");
+    } else if (type <= 10) {
+      ies(IesSky::PartlyCloudy, "IES RP-21 partly cloudy (cie types 6-10)");
+    } else {
+      ies(IesSky::Clear, "IES RP-21 clear (cie types 11-15)");
+    }
   }
-  // uniform and cie:N have no availability model of their own: 10 klx unless told, and no sun
-  // unless --direct-normal-lux gives one. The CIE general sky standardises relative luminance
-  // only; pairing it with some other model's sun would invent a sun-to-sky ratio the standard
-  // does not define.
+  // uniform has no availability model of its own: 10 klx unless told, and no sun unless
+  // --direct-normal-lux gives one.
   if (spec.diffuse_horizontal_lux) {
     diffuse = *spec.diffuse_horizontal_lux;
     level_source = "--diffuse-horizontal-lux";
@@ -476,7 +489,8 @@ DaylightConditions makeDaylight(const DaylightSpec& spec) {
   } else if (sun.known && !sun_up) {
     d << std::setprecision(2) << ", sun below the horizon (altitude " << sun.altitude / kDeg
       << " deg)";
-  } else if (sun.known && (name.rfind("cie:", 0) == 0 || name == "uniform") &&
+  } else if (sun.known && (name == "uniform" || name == "cie:1" || name == "cie:2" ||
+                            name == "cie:3" || name == "cie:4" || name == "cie:5") &&
              !spec.direct_normal_lux) {
     d << ", no sun (" << name << " has none unless --direct-normal-lux gives it)";
   } else {

@@ -146,17 +146,24 @@ std::vector<PatchLuminance> integratePatches(const Sky& sky, const std::vector<S
       cos_az[j] = std::cos(az);
     }
     double sum = 0, sum_cos = 0;
+    Enu vec(0);
     for (int k = 0; k < samples; ++k) {
       const double z = z_lo + (k + 0.5) * dz;
       const double r = std::sqrt(std::max(0.0, 1 - z * z));
       double ring = 0;
-      for (int j = 0; j < samples; ++j) ring += sky.luminance({r * sin_az[j], r * cos_az[j], z});
+      for (int j = 0; j < samples; ++j) {
+        const Enu d{r * sin_az[j], r * cos_az[j], z};
+        const double l = sky.luminance(d);
+        ring += l;
+        vec += l * d;
+      }
       sum += ring;
       sum_cos += ring * z;
     }
     const double cell = dz * daz;
     out[i].integral = sum * cell;
     out[i].horizontal = sum_cos * cell;
+    out[i].vector = vec * cell;
   }
   return out;
 }

@@ -33,6 +33,11 @@ struct PatchLuminance {
   double integral = 0;  // integral of L over the patch solid angle (cd/m2 * sr): the normal
                         // illuminance the patch gives a surface facing its centre
   double horizontal = 0;  // integral of L cos z over the patch: its horizontal illuminance
+  // Integral of L times the direction over the patch: the patch as one parallel beam along this
+  // vector's direction, of normal illuminance its length, lights any plane that sees the whole
+  // patch exactly as the patch does (n . vector = integral of L cos), unlike a beam from the
+  // centre (which overstates a uniform sky on a horizontal plane by 0.55 %).
+  Enu vector{0, 0, 0};
 };
 
 // Each patch's luminance integrated over its solid angle by subdividing it `samples` x
