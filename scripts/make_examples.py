@@ -72,16 +72,16 @@ def office(path):
         g.mesh("south reveal %d" % (i + 1),
                rect((x0, y0, D), (0, 0, T), (x1 - x0, 0, 0)) +       # sill, faces +y
                rect((x0, y1, D), (x1 - x0, 0, 0), (0, 0, T)) +       # head, faces -y
-               rect((x0, y0, D), (0, 0, T), (0, y1 - y0, 0)) +       # jamb x0, faces +x
-               rect((x1, y0, D), (0, y1 - y0, 0), (0, 0, T)), reveal)  # jamb x1, faces -x
+               rect((x0, y0, D), (0, y1 - y0, 0), (0, 0, T)) +       # jamb x0, faces +x
+               rect((x1, y0, D), (0, 0, T), (0, y1 - y0, 0)), reveal)  # jamb x1, faces -x
     for i, (z0, y0, z1, y1) in enumerate(east_windows):
         x = W + T
         g.mesh("east window %d" % (i + 1), rect((x, y0, z0), (0, 0, z1 - z0), (0, y1 - y0, 0)), glass)
         g.mesh("east reveal %d" % (i + 1),
                rect((W, y0, z0), (0, 0, z1 - z0), (T, 0, 0)) +       # sill, faces +y
                rect((W, y1, z0), (T, 0, 0), (0, 0, z1 - z0)) +       # head, faces -y
-               rect((W, y0, z0), (0, y1 - y0, 0), (T, 0, 0)) +       # jamb z0, faces +z
-               rect((W, y0, z1), (T, 0, 0), (0, y1 - y0, 0)), reveal)  # jamb z1, faces -z
+               rect((W, y0, z0), (T, 0, 0), (0, y1 - y0, 0)) +       # jamb z0, faces +z
+               rect((W, y0, z1), (0, y1 - y0, 0), (T, 0, 0)), reveal)  # jamb z1, faces -z
 
     # Furniture: two rows of desks with low partitions, cabinets along the north wall.
     for row, z0 in enumerate((2.2, 5.2)):

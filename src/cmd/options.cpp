@@ -115,7 +115,12 @@ accuracy and speed:
 
 output:
   --out DIR                  where results go (created if missing)
-  --view x,y,z:dx,dy,dz:fov  a camera for renderings (repeatable)
+  --view x,y,z:dx,dy,dz:fov  a camera for renderings (repeatable; the glTF's cameras are used too)
+  --image-scale linear|log   false-colour scale of the isolux pictures (default linear)
+  --image-max-lux E          top of the isolux scale (default: from the data)
+  --no-contours              isolux pictures without contour lines
+  --image-width N            width of the view renderings in pixels (default 960)
+  --no-images                no pictures (sensors.csv, summary.json and mesh.glb only)
   --quiet                    no progress output
 )";
 }
@@ -195,6 +200,18 @@ Parsed parseArguments(const std::vector<std::string>& args) {
       {"--gl", [&](auto& o, auto& v) { r.backend = gl::parseBackend(v, o); }},
       {"--out", [&](auto&, auto& v) { cmd.out_dir = v; }},
       {"--view", [&](auto& o, auto& v) { cmd.views.push_back(*parseView(v, o)); }},
+      {"--image-scale",
+       [&](auto& o, auto& v) {
+         if (v == "linear") {
+           cmd.images.scale = FalseColourOptions::Scale::Linear;
+         } else if (v == "log") {
+           cmd.images.scale = FalseColourOptions::Scale::Log;
+         } else {
+           throw InputError(o, "", "unknown scale '" + v + "' (expected linear or log)");
+         }
+       }},
+      {"--image-max-lux", [&](auto& o, auto& v) { cmd.images.max_lux = inRange(parseNumber(v, o), 1e-3, 1e7, o, " lux"); }},
+      {"--image-width", [&](auto& o, auto& v) { cmd.images.view_width = int(inRange(parseInteger(v, o), 16, 8192, o, " px")); }},
   };
   for (size_t i = 1; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -202,6 +219,10 @@ Parsed parseArguments(const std::vector<std::string>& args) {
       cmd.quiet = true;
     } else if (a == "--no-hybrid") {
       r.solver.hybrid.enabled = false;
+    } else if (a == "--no-images") {
+      cmd.images.enabled = false;
+    } else if (a == "--no-contours") {
+      cmd.images.contours = false;
     } else if (a == "--help" || a == "-h") {
       parsed.action = Action::Help;
       return parsed;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "daylight/pipeline.h"
+#include "io/view_outputs.h"
 
 namespace dayflux::cli {
 
@@ -19,6 +20,7 @@ struct SolveCommand {
   std::string out_dir;
   bool quiet = false;
   std::vector<ViewSpec> views;
+  ImageOptions images;
 };
 
 enum class Action { Solve, Help, Version };

@@ -4,6 +4,7 @@
 
 #include "io/output_files.h"
 #include "io/results.h"
+#include "io/view_outputs.h"
 
 namespace dayflux::cli {
 
@@ -13,7 +14,22 @@ int runSolveCommand(const SolveCommand& command) {
   OutputFiles out(command.out_dir);
   const SolveResult result = runSolve(command.request, progress);
   if (!result.sensors.empty()) out.write("sensors.csv", sensorsCsv(result));
-  out.write("summary.json", summaryJson(command.request, result).dump(2) + "\n");
+  std::vector<ViewCamera> extra;
+  for (size_t i = 0; i < command.views.size(); ++i) {
+    ViewCamera v;
+    v.name = "view " + std::to_string(i + 1);
+    v.position = command.views[i].position;
+    v.direction = command.views[i].direction;
+    v.yfov_degrees = command.views[i].fov_degrees;
+    extra.push_back(v);
+  }
+  const auto views = viewsOf(result.scene, extra, command.images.view_width);
+  progress.begin("pictures");
+  const auto images = writeImages(command.request, result, views, command.images, out);
+  progress.end(std::to_string(images.size()) + " files");
+  auto summary = summaryJson(command.request, result);
+  summary["files"] = images;
+  out.write("summary.json", summary.dump(2) + "\n");
   out.commit();
   for (const auto& w : result.warnings) {
     if (!command.quiet) std::fprintf(stderr, "warning: %s\n", w.c_str());

@@ -13,6 +13,7 @@
 #include "radiosity/item_scene.h"
 #include "scene/gltf_loader.h"
 #include "scene/orientation.h"
+#include "scene/transition_check.h"
 
 namespace dayflux {
 
@@ -63,6 +64,8 @@ SolveResult solveScene(Scene scene_in, const SolveRequest& request, Progress& pr
   result.pts_count = result.sensors.size();
   record("sky");
   result.scene = std::move(scene_in);
+  const std::vector<std::string> turned = orientTransitions(result.scene);
+  result.warnings.insert(result.warnings.end(), turned.begin(), turned.end());
   const Scene& scene = result.scene;
   const bool daylit = result.daylight.sky != nullptr;
   const bool transitions = hasRole(scene, Role::Window) || hasRole(scene, Role::Opening);
@@ -93,8 +96,9 @@ SolveResult solveScene(Scene scene_in, const SolveRequest& request, Progress& pr
                std::to_string(mesh.patches.size()) + " patches");
   record("mesh");
 
-  auto context = gl::createOffscreenContext(request.backend);
+  std::shared_ptr<gl::Context> context = gl::createOffscreenContext(request.backend);
   result.gl = context->info();
+  result.context = context;
   ItemScene items(*context, scene, mesh);
   record("gl");
 

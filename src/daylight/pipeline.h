@@ -43,6 +43,7 @@ struct SolveResult {
   Mesh mesh;
   sky::DaylightConditions daylight;
   gl::ContextInfo gl;
+  std::shared_ptr<gl::Context> context;  // kept for the pictures drawn after the solve
   std::vector<glm::dvec3> exitance;    // per element, lm/m2 leaving the front
   std::vector<glm::dvec3> irradiance;  // per element, lm/m2 arriving
   std::vector<Sensor> sensors;         // --sensors points first, then the grid

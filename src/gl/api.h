@@ -87,6 +87,10 @@ namespace dayflux::gl {
   X(PFNGLUNIFORM3FPROC, Uniform3f) \
   X(PFNGLUNIFORM4FPROC, Uniform4f) \
   X(PFNGLUNIFORM1UIPROC, Uniform1ui) \
+  X(PFNGLUNIFORM1FVPROC, Uniform1fv) \
+  X(PFNGLUNIFORM3FVPROC, Uniform3fv) \
+  X(PFNGLBLENDEQUATIONPROC, BlendEquation) \
+  X(PFNGLCLEARBUFFERFIPROC, ClearBufferfi) \
   X(PFNGLTEXBUFFERPROC, TexBuffer)
 
 struct Api {

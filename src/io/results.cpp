@@ -85,8 +85,10 @@ std::string sensorsCsv(const SolveResult& r) {
     out += number(s.position.x, "%.6g") + "," + number(s.position.y, "%.6g") + "," +
            number(s.position.z, "%.6g") + "," + number(s.direction.x, "%.6g") + "," +
            number(s.direction.y, "%.6g") + "," + number(s.direction.z, "%.6g") + "," +
-           number(e, "%.4f") + ",";
-    if (reference > 0) out += number(100 * e / reference, "%.5f");
+           number(double(float(e)), "%.9g") + ",";
+    // Values are written as the float the EXR maps hold, to all its digits, so the pictures'
+    // pixels equal the table exactly.
+    if (reference > 0) out += number(double(float(100 * e / reference)), "%.9g");
     out += "\n";
   }
   return out;

@@ -215,3 +215,23 @@ TEST_CASE("sun: a narrow window under an overcast sky lights the floor smoothly,
   CHECK(worst_curvature < 0.005);
   CHECK(worst_error < 0.02);
 }
+
+TEST_CASE("sun: a window modelled facing outwards is turned round, with a warning") {
+  const SolveRequest req = sunOnly();
+  Progress quiet(true);
+  const SolveResult right = solveScene(sunRoom(true), req, quiet);
+  Scene wrong = sunRoom(true);
+  bool found = false;
+  for (Surface& s : wrong.surfaces) {
+    if (s.name != "window") continue;
+    for (Triangle& t : s.triangles) std::swap(t.p[1], t.p[2]);
+    found = true;
+  }
+  REQUIRE(found);
+  const SolveResult turned = solveScene(wrong, req, quiet);
+  bool warned = false;
+  for (const auto& w : turned.warnings) warned = warned || w.find("window") != std::string::npos;
+  CHECK(warned);
+  CHECK(turned.sun_flux == doctest::Approx(right.sun_flux).epsilon(1e-9));
+  for (const auto& w : right.warnings) CHECK(w.find("turned it round") == std::string::npos);
+}
