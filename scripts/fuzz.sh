@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (fuzz/) with clang, ASan and UBSan in build-fuzz, and runs each
-# for a bounded time on a copy of its seed corpus (fuzz/corpus/<name>), so the repository is
-# never written to. Fails (exit 1) if any fuzzer finds a crash, a sanitizer report, an escaped
-# exception, a timeout or an out-of-memory input, and prints the path of the reproducer.
+# for a bounded time, with its dictionary fuzz/<name>.dict, on a copy of its seed corpus
+# (fuzz/corpus/<name>), so the repository is never written to. Fails (exit 1) if any fuzzer
+# finds a crash, a sanitizer report, an escaped exception, a timeout or an out-of-memory input,
+# and prints the path of the reproducer.
 #
 # Usage: scripts/fuzz.sh [SECONDS] [FUZZER...]
 #   SECONDS  per fuzzer, default 30
@@ -57,9 +58,11 @@ for name in "${fuzzers[@]}"; do
   mkdir -p "$corpus" "$artifacts"
   cp -R "fuzz/corpus/$name/." "$corpus/"
   echo "fuzz.sh: fuzz_$name for $seconds s (log $log)"
+  dict=()
+  if [ -f "fuzz/$name.dict" ]; then dict=(-dict="$root/fuzz/$name.dict"); fi
   status=0
   "$exe" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
-    -artifact_prefix="$artifacts/" "$corpus" > "$log" 2>&1 || status=$?
+    "${dict[@]}" -artifact_prefix="$artifacts/" "$corpus" > "$log" 2>&1 || status=$?
   final_stat() { sed -n "s/^stat::$1: *//p" "$log" | tail -1; }
   echo "fuzz.sh: fuzz_$name: exit $status, $(final_stat number_of_executed_units) runs," \
        "$(final_stat average_exec_per_sec) exec/s, $(final_stat new_units_added) new inputs," \

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "io/output_files.h"
+#include "io/mesh_glb.h"
 #include "io/results.h"
 #include "io/view_outputs.h"
 
@@ -24,11 +25,16 @@ int runSolveCommand(const SolveCommand& command) {
     extra.push_back(v);
   }
   const auto views = viewsOf(result.scene, extra, command.images.view_width);
+  GlbInfo glb;
+  out.write("mesh.glb", meshGlb(result, GlbOptions{}, &glb));
   progress.begin("pictures");
-  const auto images = writeImages(command.request, result, views, command.images, out);
+  auto images = writeImages(command.request, result, views, command.images, out);
   progress.end(std::to_string(images.size()) + " files");
   auto summary = summaryJson(command.request, result);
+  images.insert(images.begin(), "mesh.glb");
   summary["files"] = images;
+  summary["mesh_glb"] = {{"exposure", glb.exposure}, {"vertices", glb.vertices},
+                         {"triangles", glb.triangles}};
   out.write("summary.json", summary.dump(2) + "\n");
   out.commit();
   for (const auto& w : result.warnings) {

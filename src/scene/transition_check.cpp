@@ -67,7 +67,7 @@ std::vector<std::string> orientTransitions(Scene& scene) {
           const double az = k * kPiValue / 4;
           const glm::dvec3 d = sign * std::cos(polar) * f.n +
                                std::sin(polar) * (std::cos(az) * f.t1 + std::sin(az) * f.t2);
-          Role role;
+          Role role = Role::Exterior;
           if (firstHit(scene, s, c, glm::normalize(d), role) && role == Role::Interior) {
             (side == 0 ? front : back) += 1;
           }
