@@ -7,6 +7,8 @@
 //       progressive-refinement solve of a luminous-ceiling room to 1 % unshot
 //   dayflux_bench pipeline SCENE [dayflux solve options]
 //       one full solve of a scene, stage by stage
+//   dayflux_bench annual SCENE --epw FILE [dayflux annual options]
+//       a year of hours: daylight coefficients (by stage) and the hourly evaluation
 //
 // Prints a table; timings are the minimum over repeats where repeats are made.
 #include <cmath>
@@ -16,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "annual/annual_run.h"
 #include "cmd/options.h"
 #include "core/error.h"
 #include "daylight/pipeline.h"
@@ -209,6 +212,33 @@ int benchPipeline(int argc, char** argv) {
   return 0;
 }
 
+int benchAnnual(int argc, char** argv) {
+  std::vector<std::string> args{"annual"};
+  for (int i = 2; i < argc; ++i) args.push_back(argv[i]);
+  bool has_out = false;
+  for (auto& s : args) has_out = has_out || s == "--out";
+  if (!has_out) {
+    args.push_back("--out");
+    args.push_back("/tmp/dayflux-bench-annual");
+  }
+  const auto parsed = cli::parseArguments(args);
+  Progress progress(true);
+  const annual::AnnualResult r = annual::runAnnual(parsed.annual.request, progress);
+  const auto& c = r.coefficients;
+  std::printf("scene %s, weather %s\nrenderer %s (%s)\n", parsed.annual.request.solve.scene_path.c_str(),
+              parsed.annual.request.epw_path.c_str(), c.gl.renderer.c_str(), c.gl.backend.c_str());
+  std::printf("elements %zu (window %zu), sensors %zu, sky patches %zu, sun bins %zu, daylit hours %lld\n",
+              c.elements, c.window_elements, r.sensors.size(), c.patches.size(), c.sun_bins.size(),
+              (long long)r.daylit_hours);
+  std::printf("%-36s %10s\n", "stage", "seconds");
+  for (const auto& t : c.timings) std::printf("%-36s %10.3f\n", ("coefficients: " + t.name).c_str(), t.seconds);
+  std::printf("%-36s %10.3f\n", "coefficients (total)", r.coefficient_seconds);
+  std::printf("%-36s %10.3f\n", "hourly evaluation (8760 h)", r.hourly_seconds);
+  std::printf("%-36s %10.3f\n", "total", r.total_seconds);
+  std::printf("sDA300/50%% %.1f %%, ASE1000,250h %.1f %%\n", r.sda, r.ase);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -217,7 +247,8 @@ int main(int argc, char** argv) {
     if (what == "hemicubes") return benchHemicubes(parse(argc, argv, 2));
     if (what == "solve") return benchSolve(parse(argc, argv, 2));
     if (what == "pipeline" && argc > 2) return benchPipeline(argc, argv);
-    std::fprintf(stderr, "usage: dayflux_bench hemicubes|solve [options] | pipeline SCENE [options]\n");
+    if (what == "annual" && argc > 2) return benchAnnual(argc, argv);
+    std::fprintf(stderr, "usage: dayflux_bench hemicubes|solve [options] | pipeline SCENE [options] | annual SCENE --epw FILE [options]\n");
     return 2;
   } catch (const InputError& e) {
     std::fprintf(stderr, "dayflux_bench: %s\n", e.what());

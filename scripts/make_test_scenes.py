@@ -37,10 +37,28 @@ def exterior_only():
     g.write(os.path.join(OUT, "exterior-only.gltf"))
 
 
+def window_box():
+    """3 x 2.5 x 4 m grey room with a 1.5 x 1.2 m glazed window in its south wall (z = 4)."""
+    from gltf_writer import wall_with_holes
+    g = Gltf()
+    grey = g.material("grey", (0.5, 0.5, 0.5))
+    glass = g.material("glass", (1, 1, 1), transmission=0.8, ior=1.52)
+    W, H, D = 3.0, 2.5, 4.0
+    g.mesh("floor", rect((0, 0, 0), (0, 0, D), (W, 0, 0)), grey)
+    g.mesh("ceiling", rect((0, H, 0), (W, 0, 0), (0, 0, D)), grey)
+    g.mesh("wall west", rect((0, 0, 0), (0, H, 0), (0, 0, D)), grey)
+    g.mesh("wall east", rect((W, 0, 0), (0, 0, D), (0, H, 0)), grey)
+    g.mesh("wall north", rect((0, 0, 0), (W, 0, 0), (0, H, 0)), grey)
+    g.mesh("wall south", wall_with_holes((0, 0, D), H, W, (0, 1, 0), (1, 0, 0), [(0.9, 0.75, 2.1, 2.25)]), grey)
+    g.mesh("window", rect((0.75, 0.9, D), (0, 1.2, 0), (1.5, 0, 0)), glass)
+    g.write(os.path.join(OUT, "window-box.gltf"))
+
+
 def main():
     os.makedirs(OUT, exist_ok=True)
     lit_box()
     exterior_only()
+    window_box()
 
 
 if __name__ == "__main__":

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "cmd/annual_command.h"
 #include "cmd/options.h"
 #include "cmd/solve_command.h"
 #include "core/error.h"
@@ -23,6 +24,8 @@ int main(int argc, char** argv) {
         return 0;
       case dayflux::cli::Action::Solve:
         return dayflux::cli::runSolveCommand(parsed.solve);
+      case dayflux::cli::Action::Annual:
+        return dayflux::cli::runAnnualCommand(parsed.annual);
     }
   } catch (const dayflux::InputError& e) {
     std::fprintf(stderr, "dayflux: %s\n", e.what());

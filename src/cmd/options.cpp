@@ -78,6 +78,7 @@ std::string helpText() {
 
 usage:
   dayflux solve SCENE.gltf|SCENE.glb [options] --out DIR
+  dayflux annual SCENE.gltf --epw WEATHER.epw --grid H:S|--sensors FILE [options] --out DIR
   dayflux --help | --version
 
 sky and sun:
@@ -113,6 +114,14 @@ accuracy and speed:
   --fresnel exact|schlick    glazing angular transmittance model (default exact)
   --gl auto|osmesa|egl       OpenGL back-end (default auto: EGL, then OSMesa)
 
+annual (climate-based metrics from daylight coefficients):
+  --epw FILE                 EPW weather: location from its header, hourly DNI and DHI
+  --occupancy START-END      occupied hours, local standard time (default 8-18)
+  --sky-subdivision N        1: Tregenza 145 patches (default), 2: Reinhart MF:2 (577)
+  --ase-rule at-least|more-than
+                             ASE1000,250h: fail at >= 250 h (default, as honeybee) or > 250 h
+  --hourly                   also write hourly.csv (illuminance at every sensor, every hour)
+
 output:
   --out DIR                  where results go (created if missing)
   --view x,y,z:dx,dy,dz:fov  a camera for renderings (repeatable; the glTF's cameras are used too)
@@ -133,12 +142,14 @@ Parsed parseArguments(const std::vector<std::string>& args) {
     parsed.action = Action::Version;
     return parsed;
   }
-  if (args[0] != "solve") {
-    throw InputError("'" + args[0] + "' is not a command (expected solve; see dayflux --help)");
+  if (args[0] != "solve" && args[0] != "annual") {
+    throw InputError("'" + args[0] + "' is not a command (expected solve or annual; see dayflux --help)");
   }
-  parsed.action = Action::Solve;
+  const bool annual = args[0] == "annual";
+  parsed.action = annual ? Action::Annual : Action::Solve;
   SolveCommand& cmd = parsed.solve;
   SolveRequest& r = cmd.request;
+  annual::AnnualRequest& ar = parsed.annual.request;
   sky::DaylightSpec& d = r.daylight;
   bool have_scene = false;
   std::map<std::string, int> seen;
@@ -199,6 +210,29 @@ Parsed parseArguments(const std::vector<std::string>& args) {
        }},
       {"--gl", [&](auto& o, auto& v) { r.backend = gl::parseBackend(v, o); }},
       {"--out", [&](auto&, auto& v) { cmd.out_dir = v; }},
+      {"--epw", [&](auto&, auto& v) { ar.epw_path = v; }},
+      {"--occupancy",
+       [&](auto& o, auto& v) {
+         const auto dash = v.find('-');
+         if (dash == std::string::npos) throw InputError(o, "", "'" + v + "' is not START-END hours (e.g. 8-18)");
+         ar.schedule.start_hour = parseInteger(v.substr(0, dash), o);
+         ar.schedule.end_hour = parseInteger(v.substr(dash + 1), o);
+         if (ar.schedule.start_hour < 0 || ar.schedule.end_hour > 24 ||
+             ar.schedule.start_hour >= ar.schedule.end_hour) {
+           throw InputError(o, "", "'" + v + "': hours must satisfy 0 <= START < END <= 24");
+         }
+       }},
+      {"--sky-subdivision", [&](auto& o, auto& v) { ar.sky_subdivision = int(inRange(parseInteger(v, o), 1, 4, o)); }},
+      {"--ase-rule",
+       [&](auto& o, auto& v) {
+         if (v == "at-least") {
+           ar.sun_exposure.comparison = annual::AseHours::AtLeast;
+         } else if (v == "more-than") {
+           ar.sun_exposure.comparison = annual::AseHours::MoreThan;
+         } else {
+           throw InputError(o, "", "unknown rule '" + v + "' (expected at-least or more-than)");
+         }
+       }},
       {"--view", [&](auto& o, auto& v) { cmd.views.push_back(*parseView(v, o)); }},
       {"--image-scale",
        [&](auto& o, auto& v) {
@@ -219,6 +253,9 @@ Parsed parseArguments(const std::vector<std::string>& args) {
       cmd.quiet = true;
     } else if (a == "--no-hybrid") {
       r.solver.hybrid.enabled = false;
+    } else if (a == "--hourly") {
+      if (!annual) throw InputError("option --hourly", "", "is for dayflux annual");
+      ar.hourly = true;
     } else if (a == "--no-images") {
       cmd.images.enabled = false;
     } else if (a == "--no-contours") {
@@ -239,8 +276,32 @@ Parsed parseArguments(const std::vector<std::string>& args) {
       throw InputError("'" + a + "' is unexpected: only one scene file is solved at a time");
     }
   }
-  if (!have_scene) throw InputError("dayflux solve: no scene file given (dayflux solve SCENE.gltf --out DIR)");
+  if (!have_scene) {
+    throw InputError(std::string("dayflux ") + args[0] + ": no scene file given (dayflux " + args[0] +
+                     " SCENE.gltf ... --out DIR)");
+  }
   if (cmd.out_dir.empty()) throw InputError("option --out", "", "is required: where should the results go?");
+  const char* sky_options[] = {"--sky", "--lat", "--lon", "--tz", "--date", "--time", "--sun-altitude",
+                               "--sun-azimuth", "--diffuse-horizontal-lux", "--direct-normal-lux",
+                               "--dni", "--dhi", "--dew-point"};
+  const char* annual_options[] = {"--epw", "--occupancy", "--sky-subdivision", "--ase-rule"};
+  if (annual) {
+    for (const char* o : sky_options) {
+      if (seen.count(o)) {
+        throw InputError(std::string("option ") + o, "", "is for dayflux solve: an annual run takes its skies from --epw");
+      }
+    }
+    if (ar.epw_path.empty()) throw InputError("option --epw", "", "is required: dayflux annual needs a weather file");
+    ar.solve = r;
+    ar.ground_reflectance = r.daylight.ground_reflectance;
+    parsed.annual.out_dir = cmd.out_dir;
+    parsed.annual.quiet = cmd.quiet;
+    parsed.annual.images = cmd.images;
+  } else {
+    for (const char* o : annual_options) {
+      if (seen.count(o)) throw InputError(std::string("option ") + o, "", "is for dayflux annual");
+    }
+  }
   return parsed;
 }
 

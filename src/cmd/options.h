@@ -1,10 +1,12 @@
 #pragma once
-// The command line of `dayflux solve` (INTERFACE.md section 2), parsed into a SolveRequest.
+// The command line of `dayflux solve` (INTERFACE.md section 2) and `dayflux annual`, parsed into
+// their requests.
 // Parsing is a pure function of the arguments so it can be tested and fuzzed on its own.
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "annual/annual_run.h"
 #include "daylight/pipeline.h"
 #include "io/view_outputs.h"
 
@@ -23,11 +25,21 @@ struct SolveCommand {
   ImageOptions images;
 };
 
-enum class Action { Solve, Help, Version };
+// `dayflux annual`: shares the scene, sensor, accuracy and output options of solve; the sky
+// comes from the weather file.
+struct AnnualCommand {
+  annual::AnnualRequest request;
+  std::string out_dir;
+  bool quiet = false;
+  ImageOptions images;
+};
+
+enum class Action { Solve, Annual, Help, Version };
 
 struct Parsed {
   Action action = Action::Help;
   SolveCommand solve;
+  AnnualCommand annual;  // for Action::Annual (its request.solve holds the shared options)
 };
 
 // args excludes the program name: {"solve", "room.gltf", "--sky", "none", ...}. Throws

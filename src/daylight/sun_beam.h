@@ -30,6 +30,13 @@ class SunBeam {
 
   // Delivers the beam to the interior elements (receivers of `interior`); returns photopic lm.
   double deliver(RadiositySolver& interior) const;
+  // The beam's RGB flux (lm) on each receiving element it lights.
+  template <class Fn>
+  void forEachFlux(const Fn& fn) const {
+    for (size_t r = 0; r < receivers_.size(); ++r) {
+      if (photopic(element_flux_[r]) > 0) fn(receivers_[r], element_flux_[r]);
+    }
+  }
   // Direct sun (RGB lux) at one of the points given at construction, facing `normal`. Indoors
   // only through a transition surface; `outdoors`: the point may also see the sun directly.
   glm::dvec3 at(const glm::dvec3& p, const glm::dvec3& normal, bool outdoors) const;

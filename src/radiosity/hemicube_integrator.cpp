@@ -111,11 +111,11 @@ const std::vector<HemicubeShare>& HemicubeIntegrator::integrate(
     if (hybrid_.exact_unoccluded && sum_ff_[j] > 0) {
       const double exact = exactIfUnoccluded(ids, eye, frame, j);
       if (exact >= 0) {
-        shares_.push_back({j, sum_[j] * (exact / sum_ff_[j])});
+        shares_.push_back({j, sum_[j] * (exact / sum_ff_[j]), -1, exact / sum_ff_[j]});
         return;
       }
     }
-    shares_.push_back({j, sum_[j]});
+    shares_.push_back({j, sum_[j], -1, 1.0});
   };
   if (!hybrid_.enabled) {
     for (uint32_t j : touched_) {
@@ -149,7 +149,7 @@ const std::vector<HemicubeShare>& HemicubeIntegrator::integrate(
         const double cos_element = -glm::dot(dir, e.normal);
         if (cos_eye <= 0 || cos_element <= 0) {
           // Centre below the horizon or element turned away: only its cells (if any) count.
-          if (cells_[j] > 0 && facing(j)) fallback_.push_back({j, sum_[j]});
+          if (cells_[j] > 0 && facing(j)) fallback_.push_back({j, sum_[j], -1, 1.0});
           continue;
         }
         const int cell = layout_.cellOf(frame.toLocal(dir));
@@ -163,7 +163,7 @@ const std::vector<HemicubeShare>& HemicubeIntegrator::integrate(
         if (!rayReaches(ids, eye, dir, r, j, cell)) continue;
         rays_total += ff;
         const glm::dvec3 w = weights ? (*weights)[size_t(cell)] : glm::dvec3(1);
-        rays.push_back({j, w * ff});
+        rays.push_back({j, w * ff, cell, ff});
       }
     }
     // The rays' total over the small elements is scaled to their cells' total, so a shooting
@@ -174,6 +174,7 @@ const std::vector<HemicubeShare>& HemicubeIntegrator::integrate(
                              : 1.0;
     for (auto& r : rays) {
       r.value *= scale;
+      r.scalar *= scale;
       shares_.push_back(r);
     }
     last_ray_count_ = rays.size();

@@ -32,6 +32,11 @@ struct HybridOptions {
 struct HemicubeShare {
   uint32_t element;
   glm::dvec3 value;  // sum over its cells of weight * delta form factor, or the ray's value
+  // How it was settled, for callers that weight the cells their own way (daylight
+  // coefficients): by its cells (ray_cell < 0), their weighted sum times `scalar`; or by the
+  // ray through its centre, which meets hemicube cell `ray_cell` with form factor `scalar`.
+  int32_t ray_cell = -1;
+  double scalar = 1;
 };
 
 class HemicubeIntegrator {

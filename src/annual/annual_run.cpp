@@ -1,0 +1,198 @@
+#include "annual/annual_run.h"
+
+#include <cmath>
+
+#include "core/error.h"
+#include "io/pts.h"
+#include "scene/gltf_loader.h"
+#include "sky/perez.h"
+#include "sky/solar_position.h"
+
+namespace dayflux::annual {
+
+std::vector<double> patchLuminances(const sky::SkyModel& model, double integral,
+                                    double diffuse_horizontal,
+                                    const std::vector<sky::SkyPatch>& patches, int samples) {
+  std::vector<double> out(patches.size(), 0.0);
+  const double scale = integral > 0 ? diffuse_horizontal / integral : 0.0;
+  for (size_t i = 0; i < patches.size(); ++i) {
+    const sky::SkyPatch& p = patches[i];
+    // Equal steps in sin(altitude) and azimuth: equal solid angles, so the mean is a plain
+    // average of the samples.
+    const double z_lo = std::sin(p.altitude_lo);
+    const double z_hi = p.altitude_hi >= sky::kPi / 2 ? 1.0 : std::sin(p.altitude_hi);
+    double sum = 0;
+    for (int a = 0; a < samples; ++a) {
+      const double z = z_lo + (a + 0.5) * (z_hi - z_lo) / samples;
+      const double r = std::sqrt(std::max(0.0, 1 - z * z));
+      for (int b = 0; b < samples; ++b) {
+        const double az = p.azimuth_lo + (b + 0.5) * (p.azimuth_hi - p.azimuth_lo) / samples;
+        sum += model.relativeLuminance({r * std::sin(az), r * std::cos(az), z});
+      }
+    }
+    out[i] = scale * sum / (samples * samples);
+  }
+  return out;
+}
+
+void evaluateHour(const Coefficients& c, const std::vector<double>& patch_luminance,
+                  double ground_luminance, double direct_normal, const sky::Enu& sun,
+                  int sun_index, std::vector<float>& total, std::vector<float>& direct_only) {
+  const size_t K = c.patches.size(), B = c.sun_bins.size(), H = sun_index >= 0 ? c.direct.size() / std::max<size_t>(1, c.sensors) : 0;
+  total.assign(c.sensors, 0.0f);
+  direct_only.assign(c.sensors, 0.0f);
+  std::vector<std::pair<size_t, double>> bins;
+  if (sun_index >= 0 && direct_normal > 0 && B > 0) bins = sunBinWeights(c.sun_bins, sun);
+  for (size_t s = 0; s < c.sensors; ++s) {
+    double e = ground_luminance * c.ground[s];
+    const float* dc = &c.sky[s * K];
+    for (size_t k = 0; k < K; ++k) e += dc[k] * patch_luminance[k];
+    for (const auto& [b, w] : bins) e += direct_normal * w * c.sun[s * B + b];
+    double d = 0;
+    if (sun_index >= 0 && direct_normal > 0) d = direct_normal * c.direct[s * H + size_t(sun_index)];
+    total[s] = float(e + d);
+    direct_only[s] = float(d);
+  }
+}
+
+AnnualResult runAnnual(const AnnualRequest& request, Progress& progress) {
+  Stopwatch total_clock;
+  AnnualResult result;
+  request.schedule.validate();
+  request.daylight.validate();
+  request.sun_exposure.validate();
+  if (!(request.ground_reflectance >= 0 && request.ground_reflectance <= 1)) {
+    throw InputError("option --ground-reflectance", "", "must be within 0..1");
+  }
+  if (request.sky_subdivision < 1 || request.sky_subdivision > 4) {
+    throw InputError("option --sky-subdivision", "", "must be 1 (Tregenza) .. 4 (Reinhart MF:4)");
+  }
+  result.epw = readEpw(request.epw_path);
+  const Epw& epw = result.epw;
+  if (!request.solve.sensors_file.empty()) result.sensors = readPts(request.solve.sensors_file);
+  result.pts_count = result.sensors.size();
+
+  progress.begin("loading " + request.solve.scene_path);
+  result.scene = loadGltf(request.solve.scene_path);
+  progress.end();
+  const bool transitions = result.scene.triangleCount(Role::Window) + result.scene.triangleCount(Role::Opening) > 0;
+  if (!transitions || result.scene.triangleCount(Role::Interior) == 0) {
+    throw InputError(request.solve.scene_path, "",
+                     "an annual daylight run needs interior surfaces and a window or opening");
+  }
+  if (request.solve.grid) {
+    result.grid = makeGrid(result.scene, *request.solve.grid);
+    result.sensors.insert(result.sensors.end(), result.grid->sensors.begin(), result.grid->sensors.end());
+  }
+  if (result.sensors.empty()) {
+    throw InputError("dayflux annual: no sensors: give --grid H:S or --sensors FILE.pts");
+  }
+
+  // ---- the hours: sun position, Perez parameters ----
+  struct Hour {
+    bool daylit = false;
+    sky::Enu sun{0, 0, 1};
+    int sun_index = -1;
+    double dhi_lux = 0, dni_lux = 0, integral = 0;
+    sky::PerezCoefficients k;
+  };
+  std::vector<Hour> hours(epw.records.size());
+  std::vector<sky::Enu> sun_directions;
+  progress.begin("sun and sky of every hour", double(hours.size()));
+  for (size_t h = 0; h < hours.size(); ++h) {
+    const EpwRecord& r = epw.records[h];
+    const SunTime t = sunPositionTime(r);
+    sky::SpaInput in;
+    in.year = t.year;
+    in.month = t.month;
+    in.day = t.day;
+    in.hour = t.hour;
+    in.minute = t.minute;
+    in.timezone = epw.location.time_zone;
+    in.latitude = epw.location.latitude;
+    in.longitude = epw.location.longitude;
+    in.elevation = epw.location.elevation;
+    in.delta_t = sky::estimateDeltaT(t.year, t.month);
+    const sky::SpaResult spa = sky::computeSpa(in);
+    const double altitude = spa.e * sky::kDeg;
+    const double dhi = r.diffuse_horizontal.value_or(0), dni = r.direct_normal.value_or(0);
+    if (altitude <= 0) continue;
+    if (!(dhi > 0)) {
+      if (dni > 0) ++result.skipped_hours;
+      continue;
+    }
+    Hour& hour = hours[h];
+    hour.daylit = true;
+    hour.sun = sky::enuFromAltAz(altitude, spa.azimuth * sky::kDeg);
+    const sky::PerezParameters p = sky::perezFromIrradiance(
+        dni, dhi, std::max(0.0, sky::kPi / 2 - altitude),
+        sky::dayOfYear(t.year, t.month, t.day), r.dew_point.value_or(11.0));
+    hour.dhi_lux = p.diffuse_illuminance;
+    hour.dni_lux = p.direct_illuminance;
+    hour.integral = p.integral;
+    hour.k = p.coefficients;
+    if (hour.dni_lux > 0) {
+      hour.sun_index = int(sun_directions.size());
+      sun_directions.push_back(hour.sun);
+    }
+    ++result.daylit_hours;
+    progress.update(double(h + 1));
+  }
+  progress.end(std::to_string(result.daylit_hours) + " daylit hours");
+  if (result.skipped_hours > 0) {
+    result.warnings.push_back(std::to_string(result.skipped_hours) +
+                              " hour(s) with the sun up, direct but no diffuse irradiance: "
+                              "treated as dark (the Perez sky needs diffuse light)");
+  }
+
+  // ---- coefficients ----
+  Stopwatch coefficient_clock;
+  CoefficientRequest creq;
+  creq.solve = request.solve;
+  creq.sky_subdivision = request.sky_subdivision;
+  creq.sun_directions = sun_directions;
+  result.coefficients = computeCoefficients(result.scene, result.sensors, creq, progress);
+  result.coefficient_seconds = coefficient_clock.seconds();
+
+  // ---- the hours through the coefficients ----
+  Stopwatch hourly_clock;
+  const auto stamps = hourStamps(epw, request.schedule);
+  DaylightAccumulator daylight(result.sensors.size(), request.daylight);
+  SunExposureAccumulator exposure(result.sensors.size(), request.sun_exposure);
+  if (request.hourly) result.hourly.assign(result.sensors.size() * hours.size(), 0.0f);
+  std::vector<float> total, direct;
+  progress.begin("hourly illuminance", double(hours.size()));
+  for (size_t h = 0; h < hours.size(); ++h) {
+    const Hour& hour = hours[h];
+    if (!hour.daylit) {
+      daylight.addDarkHour(stamps[h]);
+      exposure.addDarkHour(stamps[h]);
+      continue;
+    }
+    const double altitude = sky::altitudeOf(hour.sun);
+    const sky::PerezSky model(hour.k, altitude, sky::azimuthOf(hour.sun));
+    const auto patches = patchLuminances(model, hour.integral, hour.dhi_lux, result.coefficients.patches);
+    const double global = hour.dhi_lux + hour.dni_lux * std::sin(altitude);
+    evaluateHour(result.coefficients, patches, request.ground_reflectance * global / kPiValue,
+                 hour.dni_lux, hour.sun, hour.sun_index, total, direct);
+    daylight.addHour(stamps[h], total);
+    exposure.addHour(stamps[h], direct);
+    if (request.hourly) {
+      for (size_t s = 0; s < total.size(); ++s) result.hourly[s * hours.size() + h] = total[s];
+    }
+    if (h % 64 == 0) progress.update(double(h + 1));
+  }
+  progress.end();
+  result.hourly_seconds = hourly_clock.seconds();
+  result.daylight = daylight.points();
+  for (size_t s = 0; s < result.sensors.size(); ++s) result.ase_hours.push_back(exposure.hoursAbove(s));
+  result.ase_fails = exposure.failing();
+  result.sda = spatialDaylightAutonomy(daylight);
+  result.ase = annualSunlightExposure(exposure);
+  result.occupied_hours = daylight.occupiedHours();
+  result.occupied_dark_hours = daylight.darkOccupiedHours();
+  result.total_seconds = total_clock.seconds();
+  return result;
+}
+
+}  // namespace dayflux::annual

@@ -1,0 +1,62 @@
+#pragma once
+// `dayflux annual`: a year of weather (EPW) through the daylight coefficients. For each daylit
+// hour the Perez all-weather sky is built from the record's direct normal and diffuse
+// horizontal irradiance (the sun at the middle of the hour, local standard time), its patches'
+// mean luminance, the virtual ground's and the sun's direct normal illuminance weight the
+// coefficients, and the hour's illuminance feeds the LM-83 metrics.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "annual/coefficients.h"
+#include "annual/epw.h"
+#include "annual/metrics.h"
+
+namespace dayflux::annual {
+
+struct AnnualRequest {
+  SolveRequest solve;        // scene, sensors (--sensors / --grid), mesh and solver settings
+  std::string epw_path;
+  OccupancySchedule schedule;
+  DaylightOptions daylight;
+  SunExposureOptions sun_exposure;
+  int sky_subdivision = 1;   // 1: Tregenza 145 patches; 2: Reinhart MF:2 (577)
+  double ground_reflectance = 0.2;
+  bool hourly = false;       // also return the hourly table
+};
+
+struct AnnualResult {
+  Scene scene;
+  Epw epw;
+  std::vector<Sensor> sensors;
+  size_t pts_count = 0;
+  std::optional<Grid> grid;
+  Coefficients coefficients;
+  std::vector<PointDaylight> daylight;   // per sensor
+  std::vector<uint32_t> ase_hours;       // per sensor, direct-sun hours above the threshold
+  std::vector<bool> ase_fails;
+  double sda = 0, ase = 0;               // %
+  int64_t occupied_hours = 0, daylit_hours = 0, occupied_dark_hours = 0;
+  size_t skipped_hours = 0;              // daylit by the sun but without usable irradiance
+  double coefficient_seconds = 0, hourly_seconds = 0, total_seconds = 0;
+  std::vector<float> hourly;             // sensors x records when requested
+  std::vector<std::string> warnings;
+};
+
+AnnualResult runAnnual(const AnnualRequest& request, Progress& progress);
+
+// The hourly illuminance at every sensor from the coefficients, for one hour's sky: the patch
+// mean luminances (cd/m2), the ground's luminance, the sun's direct normal illuminance and its
+// direction index into the coefficients' sun directions (-1: no sun). Writes total and
+// direct-only lux per sensor.
+void evaluateHour(const Coefficients& c, const std::vector<double>& patch_luminance,
+                  double ground_luminance, double direct_normal, const sky::Enu& sun,
+                  int sun_index, std::vector<float>& total, std::vector<float>& direct_only);
+
+// Mean luminance of each patch (cd/m2) of a sky scaled so that its horizontal illuminance is
+// diffuse_horizontal, given the model's exact hemispherical integral.
+std::vector<double> patchLuminances(const sky::SkyModel& model, double integral,
+                                    double diffuse_horizontal,
+                                    const std::vector<sky::SkyPatch>& patches, int samples = 4);
+
+}  // namespace dayflux::annual

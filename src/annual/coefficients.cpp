@@ -1,0 +1,547 @@
+#include "annual/coefficients.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <numeric>
+
+#include "core/error.h"
+#include "daylight/exterior_direct.h"
+#include "daylight/sun_beam.h"
+#include "daylight/transition_optics.h"
+#include "daylight/window_transfer.h"
+#include "radiosity/sensors.h"
+#include "scene/orientation.h"
+#include "scene/transition_check.h"
+
+namespace dayflux::annual {
+
+namespace {
+
+// The interreflection among the patches of one role, for many right-hand sides at once:
+// incident flux phi = direct + F^T (rho phi), with F the patch-to-patch form factors from one
+// hemicube per patch (the rows a shooting solve would use). Element-level direct light is kept
+// by the caller; only the reflected part is spread evenly over each patch's elements.
+class PatchTransport {
+ public:
+  PatchTransport(ItemScene& items, RoleMask receivers, DrawSet draw, const SolverOptions& options,
+                 size_t& hemicubes) {
+    const Mesh& mesh = items.mesh();
+    local_.assign(mesh.patches.size(), -1);
+    for (uint32_t p = 0; p < mesh.patches.size(); ++p) {
+      const Element& e = mesh.elements[mesh.patches[p].first_element];
+      if (!((receivers >> uint32_t(e.role)) & 1u)) continue;
+      local_[p] = int(patches_.size());
+      patches_.push_back(p);
+      rho_.push_back(float(photopic(e.reflectance)));
+    }
+    const size_t n = patches_.size();
+    f_.assign(n * n, 0.0f);
+    rows_.resize(n);
+    RadiositySolver solver(items, receivers, draw, options);
+    for (size_t q = 0; q < n; ++q) {
+      if (rho_[q] <= 0) continue;  // a black patch reflects nothing: its row is never used
+      const Patch& patch = mesh.patches[patches_[q]];
+      for (const HemicubeShare& s : solver.formFactorsFrom(patch.centroid, Frame::fromNormal(patch.normal))) {
+        const int p = local_[mesh.elements[s.element].patch];
+        if (p < 0) continue;
+        f_[q * n + size_t(p)] += float(s.value.x);
+        rows_[q].push_back({s.element, float(s.value.x)});
+      }
+      ++hemicubes;
+    }
+  }
+  struct RowEntry {
+    uint32_t element;
+    float factor;
+  };
+  // Patch q's form factors to the receiving elements (its hemicube's row).
+  const std::vector<RowEntry>& row(size_t q) const { return rows_[q]; }
+  size_t size() const { return patches_.size(); }
+  int local(uint32_t patch) const { return local_[patch]; }
+  uint32_t global(size_t q) const { return patches_[q]; }
+  float reflectance(size_t q) const { return rho_[q]; }
+
+  // direct: n x columns incident flux (lm); returns the total incident flux.
+  std::vector<float> solve(const std::vector<float>& direct, size_t columns) const {
+    const size_t n = patches_.size();
+    std::vector<float> phi = direct, reflected(n * columns), next(n * columns);
+    double start = 0;
+    for (float v : direct) start += std::abs(v);
+    for (int iteration = 0; iteration < 200; ++iteration) {
+      for (size_t q = 0; q < n; ++q) {
+        for (size_t k = 0; k < columns; ++k) reflected[q * columns + k] = rho_[q] * phi[q * columns + k];
+      }
+      next = direct;
+      for (size_t q = 0; q < n; ++q) {
+        if (rho_[q] <= 0) continue;
+        const float* r = &reflected[q * columns];
+        for (size_t p = 0; p < n; ++p) {
+          const float f = f_[q * n + p];
+          if (f == 0) continue;
+          float* out = &next[p * columns];
+          for (size_t k = 0; k < columns; ++k) out[k] += f * r[k];
+        }
+      }
+      double change = 0;
+      for (size_t i = 0; i < next.size(); ++i) change += std::abs(next[i] - phi[i]);
+      phi.swap(next);
+      if (change <= 1e-5 * std::max(start, 1e-30)) break;
+    }
+    return phi;
+  }
+
+ private:
+  std::vector<uint32_t> patches_;
+  std::vector<int> local_;
+  std::vector<float> f_;  // f_[q * n + p]: from patch q to patch p
+  std::vector<float> rho_;
+  std::vector<std::vector<RowEntry>> rows_;
+};
+
+// The centres of Reinhart MF:subdivision patches within reach of any of the sun's directions:
+// the bins the sun is interpolated between (the sun's path covers a band of the sky, so only a
+// fraction of the patches are ever needed).
+std::vector<sky::Enu> sunBins(const std::vector<sky::Enu>& suns, int subdivision) {
+  std::vector<sky::Enu> bins;
+  const double reach = std::cos(20 * sky::kDeg / subdivision);
+  for (const sky::SkyPatch& p : sky::reinhartPatches(subdivision)) {
+    for (const sky::Enu& s : suns) {
+      if (glm::dot(p.centre, s) >= reach) {
+        bins.push_back(p.centre);
+        break;
+      }
+    }
+  }
+  return bins;
+}
+
+}  // namespace
+
+std::vector<std::pair<size_t, double>> sunBinWeights(const std::vector<sky::Enu>& bins,
+                                                     const sky::Enu& sun) {
+  std::vector<std::pair<double, size_t>> by_angle;
+  for (size_t b = 0; b < bins.size(); ++b) {
+    by_angle.emplace_back(std::acos(std::clamp(glm::dot(bins[b], sun), -1.0, 1.0)), b);
+  }
+  const size_t n = std::min<size_t>(6, by_angle.size());
+  std::partial_sort(by_angle.begin(), by_angle.begin() + long(n), by_angle.end());
+  std::vector<std::pair<size_t, double>> w;
+  if (n > 0 && by_angle[0].first < 1e-9) return {{by_angle[0].second, 1.0}};
+  // Weights that reproduce any function varying linearly across the sky near the sun (sum 1,
+  // no first moment in the tangent plane), of least weighted norm, favouring the nearest bins:
+  // second-order accurate where inverse-distance weights are only first-order.
+  if (n >= 3) {
+    const Frame f = Frame::fromNormal(sun);
+    double m[3][3] = {}, inv_w[6], tx[6], ty[6];
+    for (size_t i = 0; i < n; ++i) {
+      const glm::dvec3 d = bins[by_angle[i].second];
+      tx[i] = glm::dot(d, f.t1);
+      ty[i] = glm::dot(d, f.t2);
+      inv_w[i] = by_angle[i].first * by_angle[i].first;  // weight 1 / angle^2
+      const double a[3] = {1, tx[i], ty[i]};
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) m[r][c] += a[r] * a[c] / inv_w[i];
+      }
+    }
+    // Solve m x = (1, 0, 0) by Cramer's rule.
+    const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+                       m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+                       m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    double scale = 0;
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) scale = std::max(scale, std::abs(m[r][c]));
+    }
+    if (std::abs(det) > 1e-9 * scale * scale * scale) {
+      const double x0 = (m[1][1] * m[2][2] - m[1][2] * m[2][1]) / det;
+      const double x1 = -(m[1][0] * m[2][2] - m[1][2] * m[2][0]) / det;
+      const double x2 = (m[1][0] * m[2][1] - m[1][1] * m[2][0]) / det;
+      double worst = 0;
+      for (size_t i = 0; i < n; ++i) {
+        const double wi = (x0 + x1 * tx[i] + x2 * ty[i]) / inv_w[i];
+        w.emplace_back(by_angle[i].second, wi);
+        worst = std::max(worst, std::abs(wi));
+      }
+      if (worst < 3) return w;  // a well-posed fit; wild weights mean the bins are in a line
+      w.clear();
+    }
+  }
+  double sum = 0;
+  for (size_t i = 0; i < std::min<size_t>(3, n); ++i) {
+    const double weight = 1 / (by_angle[i].first + 0.02);
+    w.emplace_back(by_angle[i].second, weight);
+    sum += weight;
+  }
+  for (auto& [b, weight] : w) weight /= sum;
+  return w;
+}
+
+Coefficients computeCoefficients(const Scene& scene_in, const std::vector<Sensor>& sensors,
+                                 const CoefficientRequest& request, Progress& progress) {
+  Coefficients out;
+  Stopwatch clock;
+  auto record = [&](const std::string& name) {
+    out.timings.push_back({name, clock.seconds()});
+    clock.restart();
+  };
+  Scene scene = scene_in;
+  orientTransitions(scene);
+  const SolveRequest& solve = request.solve;
+  progress.begin("meshing");
+  const Mesh mesh = buildMesh(scene, solve.mesh);
+  progress.end(std::to_string(mesh.elements.size()) + " elements");
+  out.elements = mesh.elements.size();
+  out.window_elements = mesh.count(Role::Window) + mesh.count(Role::Opening);
+  auto context = gl::createOffscreenContext(solve.backend);
+  out.gl = context->info();
+  ItemScene items(*context, scene, mesh);
+  const Orientation orientation(solve.north);
+  record("mesh and gl");
+
+  // ---- columns ----
+  out.patches = request.sky_subdivision > 1 ? sky::reinhartPatches(request.sky_subdivision)
+                                            : sky::tregenzaPatches();
+  out.sun_bins = sunBins(request.sun_directions, request.sun_subdivision);
+  const size_t K = out.patches.size(), B = out.sun_bins.size();
+  const size_t col_ground = K, col_sun = K + 1, outside = K + 1 + B;
+
+  // ---- exterior: direct per column, then interreflection among the exterior's patches ----
+  const RoleMask transition_roles = roleBit(Role::Window) | roleBit(Role::Opening);
+  const DrawSet exterior_draw{roleBit(Role::Exterior), roleBit(Role::Interior) | transition_roles};
+  const bool has_exterior = mesh.count(Role::Exterior) > 0;
+  std::unique_ptr<PatchTransport> exterior;
+  std::vector<float> ext_exitance;  // exterior patches x outside columns, lm/m2
+  if (has_exterior) {
+    progress.begin("exterior direct", double(K + K + B));
+    exterior = std::make_unique<PatchTransport>(items, roleBit(Role::Exterior), exterior_draw,
+                                                solve.solver, out.hemicubes);
+    const size_t n = exterior->size();
+    std::vector<float> direct(n * outside, 0.0f);
+    const double cell = mesh.exterior_element_size / solve.projection_cells;
+    ProjectionOptions popt;
+    popt.cells_per_element = solve.projection_cells;
+    const sky::Sky unit(std::shared_ptr<const sky::SkyModel>(sky::makeSkyModel("uniform", 0, 0)), kPiValue);
+    const auto unit_patches = sky::integratePatches(unit, out.patches);
+    auto shine = [&](const sky::Enu& to_source, double e, size_t column) {
+      projectDirectional(items, orientation.toScene(to_source), e, roleBit(Role::Exterior),
+                         exterior_draw, cell, popt, [&](uint32_t j, double flux) {
+                           direct[size_t(exterior->local(mesh.elements[j].patch)) * outside + column] += float(flux);
+                         });
+      ++out.projections;
+    };
+    size_t done = 0;
+    for (size_t p = 0; p < K; ++p) {
+      const double e = glm::length(unit_patches[p].vector);
+      shine(unit_patches[p].vector / e, e, p);
+      // The ground dome below the horizon, mirrored patch by patch, luminance 1.
+      sky::Enu d = unit_patches[p].vector;
+      d.z = -d.z;
+      shine(d / e, e, col_ground);
+      progress.update(double(done += 2));
+    }
+    for (size_t b = 0; b < B; ++b) {
+      shine(out.sun_bins[b], 1.0, col_sun + b);
+      progress.update(double(++done));
+    }
+    progress.end();
+    progress.begin("exterior interreflection");
+    const std::vector<float> phi = exterior->solve(direct, outside);
+    ext_exitance.assign(n * outside, 0.0f);
+    for (size_t q = 0; q < n; ++q) {
+      const double area = mesh.patches[exterior->global(q)].area;
+      for (size_t k = 0; k < outside; ++k) {
+        ext_exitance[q * outside + k] = float(exterior->reflectance(q) * phi[q * outside + k] / area);
+      }
+    }
+    progress.end(std::to_string(n) + " patches");
+  }
+  record("exterior");
+
+  // The interior's sources: the outside columns, then each exterior patch (unit luminance).
+  const size_t ext_first = outside, n_ext = exterior ? exterior->size() : 0;
+  const size_t S = outside + n_ext;
+  auto extSource = [&](uint32_t element) -> int {
+    return exterior ? int(ext_first) + exterior->local(mesh.elements[element].patch) : -1;
+  };
+
+  // ---- window transfer: one gather and one shot per transition element, for all sources ----
+  TransitionOptics optics(scene, solve.fresnel);
+  const RoleMask interior_role = roleBit(Role::Interior);
+  const DrawSet interior_draw{roleBit(Role::Interior) | transition_roles, roleBit(Role::Exterior)};
+  std::vector<float> direct_in(mesh.elements.size() * S, 0.0f);  // element x source, lm
+  {
+    const int out_res = solve.window_hemicube > 0 ? solve.window_hemicube : solve.solver.hemicube;
+    const HemicubeLayout out_layout(out_res), in_layout(solve.solver.hemicube);
+    HemicubeIntegrator integrator(in_layout, items, solve.solver.hybrid);
+    std::vector<uint32_t> outward_cell(in_layout.cellCount());
+    for (size_t c = 0; c < outward_cell.size(); ++c) {
+      const glm::dvec3 d = in_layout.localDirection(c);
+      outward_cell[c] = uint32_t(out_layout.cellOf({-d.x, d.y, d.z}));
+    }
+    const DrawSet out_draw{roleBit(Role::Exterior), roleBit(Role::Interior) | transition_roles};
+    std::vector<uint32_t> ids_out, ids_in;
+    std::vector<int> source(out_layout.cellCount());
+    std::vector<double> factor(mesh.elements.size(), -1.0);
+    std::vector<uint32_t> transitions;
+    for (uint32_t j = 0; j < mesh.elements.size(); ++j) {
+      if (isTransition(mesh.elements[j].role)) transitions.push_back(j);
+    }
+    progress.begin("window transfer", double(transitions.size()));
+    for (size_t t = 0; t < transitions.size(); ++t) {
+      const Element& w = mesh.elements[transitions[t]];
+      const Frame in = Frame::fromNormal(w.normal), outf = outwardFrame(in);
+      const glm::dvec3 eye_out = w.centroid + items.eyeOffset() * outf.n;
+      items.renderHemicube(out_layout, eye_out, outf, out_draw, ids_out);
+      for (size_t c = 0; c < ids_out.size(); ++c) {
+        const uint32_t id = ids_out[c];
+        if (id == 0) {
+          const sky::Enu d = orientation.toEnu(outf.toWorld(out_layout.localDirection(c)));
+          source[c] = d.z >= 0 ? sky::patchContaining(out.patches, d) : int(col_ground);
+        } else if (items.isElement(id)) {
+          const Element& k = mesh.elements[id - 1];
+          source[c] = glm::dot(k.normal, eye_out - k.centroid) > 0 ? extSource(id - 1) : -1;
+        } else {
+          source[c] = -1;
+        }
+      }
+      const glm::dvec3 eye_in = w.centroid + items.eyeOffset() * in.n;
+      items.renderHemicube(in_layout, eye_in, in, interior_draw, ids_in);
+      out.hemicubes += 2;
+      const std::vector<glm::dvec3>& trans = optics.cellTable(w, in_layout);
+      const auto& shares = integrator.integrate(ids_in, eye_in, in, interior_role, nullptr);
+      std::vector<uint32_t> marked;
+      for (const HemicubeShare& s : shares) {
+        if (s.ray_cell < 0) {
+          factor[s.element] = s.scalar;
+          marked.push_back(s.element);
+        } else {
+          const int src = source[outward_cell[size_t(s.ray_cell)]];
+          if (src >= 0) {
+            direct_in[size_t(s.element) * S + size_t(src)] +=
+                float(kPiValue * w.area * photopic(trans[size_t(s.ray_cell)]) * s.scalar);
+          }
+        }
+      }
+      for (size_t c = 0; c < ids_in.size(); ++c) {
+        const uint32_t id = ids_in[c];
+        if (!items.isElement(id) || factor[id - 1] < 0) continue;
+        const int src = source[outward_cell[c]];
+        if (src < 0) continue;
+        direct_in[size_t(id - 1) * S + size_t(src)] +=
+            float(kPiValue * w.area * photopic(trans[c]) * in_layout.deltaFormFactor(c) * factor[id - 1]);
+      }
+      for (uint32_t j : marked) factor[j] = -1;
+      progress.update(double(t + 1));
+    }
+    progress.end(std::to_string(transitions.size()) + " elements");
+  }
+  record("window transfer");
+
+  // ---- the sun's beam through the transitions, per bin ----
+  progress.begin("sun beams", double(B));
+  ProjectionOptions popt;
+  popt.cells_per_element = solve.projection_cells;
+  // Bins are many: their beams are drawn at half the cells of a single solve's.
+  ProjectionOptions bin_options = popt;
+  bin_options.cells_per_element = popt.cells_per_element / 2;
+  for (size_t b = 0; b < B; ++b) {
+    const SunBeam beam(items, optics, orientation.toScene(out.sun_bins[b]), 1.0, {}, bin_options, interior_role);
+    out.projections += beam.projections();
+    beam.forEachFlux([&](uint32_t j, const glm::dvec3& flux) {
+      direct_in[size_t(j) * S + col_sun + b] += float(photopic(flux));
+    });
+    progress.update(double(b + 1));
+  }
+  progress.end(std::to_string(B) + " bins");
+  record("sun beams");
+
+  // ---- interior interreflection, all outside columns at once ----
+  // The exterior's patches, as sources through the windows, become outside columns first: the
+  // room then has as many right-hand sides as the sky, ground and sun.
+  if (n_ext > 0) {
+    for (uint32_t j = 0; j < mesh.elements.size(); ++j) {
+      float* d = &direct_in[size_t(j) * S];
+      for (size_t q = 0; q < n_ext; ++q) {
+        const float via = d[ext_first + q];
+        if (via == 0) continue;
+        const float* m = &ext_exitance[q * outside];
+        for (size_t k = 0; k < outside; ++k) d[k] += via * m[k] / float(kPiValue);
+      }
+    }
+  }
+  progress.begin("interior interreflection");
+  const PatchTransport interior(items, interior_role, interior_draw, solve.solver, out.hemicubes);
+  const size_t n_in = interior.size();
+  std::vector<float> patch_direct(n_in * outside, 0.0f);
+  for (uint32_t j = 0; j < mesh.elements.size(); ++j) {
+    const int q = interior.local(mesh.elements[j].patch);
+    if (q < 0) continue;
+    for (size_t k = 0; k < outside; ++k) patch_direct[size_t(q) * outside + k] += direct_in[size_t(j) * S + k];
+  }
+  const std::vector<float> patch_total = interior.solve(patch_direct, outside);
+  // The reflected light is gathered back to the elements along each patch's own form factors,
+  // so a sunlit floor brightens the ceiling right above it, not its whole patch.
+  std::vector<float> indirect(mesh.elements.size() * outside, 0.0f);  // incident lm
+  std::vector<float> reflected(outside);
+  for (size_t q = 0; q < n_in; ++q) {
+    const float rho = interior.reflectance(q);
+    if (rho <= 0) continue;
+    for (size_t k = 0; k < outside; ++k) reflected[k] = rho * patch_total[q * outside + k];
+    for (const auto& entry : interior.row(q)) {
+      float* d = &indirect[size_t(entry.element) * outside];
+      for (size_t k = 0; k < outside; ++k) d[k] += entry.factor * reflected[k];
+    }
+  }
+  std::vector<float> exitance(mesh.elements.size() * outside, 0.0f);  // lm/m2
+  for (uint32_t j = 0; j < mesh.elements.size(); ++j) {
+    const Element& e = mesh.elements[j];
+    if (interior.local(e.patch) < 0) continue;
+    const double rho = photopic(e.reflectance);
+    if (rho <= 0) continue;
+    for (size_t k = 0; k < outside; ++k) {
+      exitance[size_t(j) * outside + k] =
+          float(rho * (direct_in[size_t(j) * S + k] + indirect[size_t(j) * outside + k]) / e.area);
+    }
+  }
+  progress.end(std::to_string(n_in) + " patches");
+  record("interior interreflection");
+
+  // ---- sensors ----
+  out.sensors = sensors.size();
+  const size_t H = request.sun_directions.size();
+  out.sky.assign(sensors.size() * K, 0.0f);
+  out.ground.assign(sensors.size(), 0.0f);
+  out.sun.assign(sensors.size() * B, 0.0f);
+  out.direct.assign(sensors.size() * H, 0.0f);
+  {
+    HybridOptions measuring = solve.solver.hybrid;
+    measuring.exact_unoccluded = measuring.enabled;
+    const HemicubeLayout layout(solve.sensor_hemicube);
+    HemicubeIntegrator integrator(layout, items, measuring);
+    std::vector<uint32_t> ids, beyond;
+    std::vector<double> e(S);
+    std::vector<double> factor(mesh.elements.size(), -1.0);
+    std::vector<glm::dvec3> sun_scene;
+    for (const auto& d : request.sun_directions) sun_scene.push_back(orientation.toScene(d));
+    const DrawSet beyond_draw{roleBit(Role::Exterior), roleBit(Role::Interior)};
+    progress.begin("sensors", double(sensors.size()));
+    for (size_t si = 0; si < sensors.size(); ++si) {
+      const Sensor& sensor = sensors[si];
+      const Frame frame = Frame::fromNormal(sensor.direction);
+      items.renderHemicube(layout, sensor.position, frame, DrawSet{}, ids);
+      ++out.hemicubes;
+      double enclosed = 0;
+      bool through = false;
+      for (size_t c = 0; c < ids.size(); ++c) {
+        if (!items.isElement(ids[c])) continue;
+        const Element& k = mesh.elements[ids[c] - 1];
+        if (k.role != Role::Exterior) enclosed += layout.deltaFormFactor(c);
+        through = through || isTransition(k.role);
+      }
+      const bool outdoors = enclosed < 0.5;
+      if (through) {
+        items.renderHemicube(layout, sensor.position, frame, beyond_draw, beyond);
+        ++out.hemicubes;
+      }
+      // The source a cell sees: through a transition (or, outdoors, directly) the sky patch,
+      // the ground or an exterior patch; -1 for nothing that carries daylight.
+      auto outsideSource = [&](size_t c, uint32_t id_beyond) -> int {
+        const glm::dvec3 d = frame.toWorld(layout.localDirection(c));
+        if (id_beyond == 0) {
+          const sky::Enu enu = orientation.toEnu(d);
+          return enu.z >= 0 ? sky::patchContaining(out.patches, enu) : int(col_ground);
+        }
+        if (!items.isElement(id_beyond)) return -1;
+        const Element& k = mesh.elements[id_beyond - 1];
+        if (k.role != Role::Exterior || glm::dot(k.normal, sensor.position - k.centroid) <= 0) return -1;
+        return extSource(id_beyond - 1);
+      };
+      // Per cell: the source and the weight (pi x transmittance) a unit of its luminance gives.
+      auto cellSource = [&](size_t c, double& weight) -> int {
+        const uint32_t id = ids[c];
+        if (id == 0) {
+          weight = kPiValue;
+          return outdoors ? outsideSource(c, 0) : -1;
+        }
+        if (!items.isElement(id)) return -1;
+        const Element& k = mesh.elements[id - 1];
+        if (isTransition(k.role)) {
+          const glm::dvec3 d = frame.toWorld(layout.localDirection(c));
+          weight = kPiValue * photopic(optics.transmittance(k, std::abs(glm::dot(d, k.normal))));
+          return outsideSource(c, beyond[c]);
+        }
+        if (k.role == Role::Exterior && outdoors) {
+          weight = kPiValue;
+          return extSource(id - 1);
+        }
+        return -1;
+      };
+      std::fill(e.begin(), e.end(), 0.0);
+      glm::dvec3 empty;
+      const auto& shares = integrator.integrate(ids, sensor.position, frame, kAllRoles, nullptr, &empty);
+      std::vector<uint32_t> marked;
+      for (const HemicubeShare& s : shares) {
+        const Element& k = mesh.elements[s.element];
+        if (k.role == Role::Interior) {
+          // A room surface: its exitance per source, weighted by the form factor.
+          const double f = s.value.x;
+          const float* m = &exitance[size_t(s.element) * outside];
+          for (size_t src = 0; src < outside; ++src) e[src] += f * m[src];
+        } else if (s.ray_cell < 0) {
+          factor[s.element] = s.scalar;
+          marked.push_back(s.element);
+        } else {
+          double weight = 0;
+          const int src = cellSource(size_t(s.ray_cell), weight);
+          if (src >= 0) e[size_t(src)] += weight * s.scalar;
+        }
+      }
+      for (size_t c = 0; c < ids.size(); ++c) {
+        const uint32_t id = ids[c];
+        double f = 1;
+        if (id != 0) {
+          if (!items.isElement(id) || factor[id - 1] < 0) continue;
+          f = factor[id - 1];
+        } else if (!outdoors) {
+          continue;
+        }
+        double weight = 0;
+        const int src = cellSource(c, weight);
+        if (src >= 0) e[size_t(src)] += weight * layout.deltaFormFactor(c) * f;
+      }
+      for (uint32_t j : marked) factor[j] = -1;
+      // Resolve the exterior's patches into the outside columns.
+      for (size_t q = 0; q < n_ext; ++q) {
+        const double via = e[ext_first + q];
+        if (via == 0) continue;
+        for (size_t k = 0; k < outside; ++k) e[k] += via * ext_exitance[q * outside + k] / kPiValue;
+      }
+      for (size_t k = 0; k < K; ++k) out.sky[si * K + k] = float(e[k]);
+      out.ground[si] = float(e[col_ground]);
+      for (size_t b = 0; b < B; ++b) out.sun[si * B + b] = float(e[col_sun + b]);
+      // The beam on the sensor for every hour's sun: what its hemicube sees in that direction.
+      for (size_t h = 0; h < H; ++h) {
+        const glm::dvec3 d = sun_scene[h];
+        const double cos_s = glm::dot(d, sensor.direction);
+        if (cos_s <= 0) continue;
+        const int c = layout.cellOf(frame.toLocal(d));
+        if (c < 0) continue;
+        const uint32_t id = ids[size_t(c)];
+        double t = 0;
+        if (id == 0) {
+          t = outdoors ? 1.0 : 0.0;
+        } else if (items.isElement(id) && isTransition(mesh.elements[id - 1].role) && beyond[size_t(c)] == 0) {
+          const Element& w = mesh.elements[id - 1];
+          t = photopic(optics.transmittance(w, std::abs(glm::dot(d, w.normal))));
+        }
+        out.direct[si * H + h] = float(cos_s * t);
+      }
+      progress.update(double(si + 1));
+    }
+    progress.end(std::to_string(sensors.size()) + " points");
+  }
+  record("sensors");
+  return out;
+}
+
+}  // namespace dayflux::annual

@@ -1,0 +1,58 @@
+#pragma once
+// Daylight coefficients: every stage of the solve (exterior direct, exterior interreflection,
+// window transfer, interior interreflection, sensors) is linear in the luminance of the sky's
+// patches, of the virtual ground and in the sun's direct normal illuminance, so each sensor's
+// response to each of them can be computed once and any hour's illuminance is a weighted sum.
+//
+// How: the outside is carried as columns (sky patches, the ground, the sun at a set of bin
+// directions); the exterior's patches become further sources once solved. The transfer through
+// each window element is done once for all sources at the same time (each outward cell sees one
+// source), and the interreflections are solved patch by patch for all columns together. The
+// direct beam of the sun on a sensor is not binned: it is looked up for every hour's exact sun
+// direction in the sensor's own hemicube.
+#include <vector>
+
+#include "core/progress.h"
+#include "daylight/pipeline.h"
+#include "sky/tregenza.h"
+
+namespace dayflux::annual {
+
+struct CoefficientRequest {
+  SolveRequest solve;                   // mesh, hemicubes, GL back-end, glazing model, --north
+  int sky_subdivision = 1;              // Reinhart MF (1: Tregenza's 145 patches)
+  int sun_subdivision = 3;              // the sun's bins: centres of Reinhart MF:n patches
+  std::vector<sky::Enu> sun_directions;  // the sun of every daylit hour (east-north-up)
+};
+
+struct Coefficients {
+  std::vector<sky::SkyPatch> patches;  // the sky's discretisation
+  size_t sensors = 0;
+  // Lux at each sensor per cd/m2 of each patch's luminance: sensors x patches, row-major.
+  std::vector<float> sky;
+  // Lux per cd/m2 of the virtual ground (the lower hemisphere, uniform).
+  std::vector<float> ground;
+  // The sun at bin directions (east-north-up): lux per lux of direct normal illuminance, from
+  // everything but the beam falling on the sensor itself (reflections, the beam through the
+  // windows onto the room's surfaces): sensors x bins.
+  std::vector<sky::Enu> sun_bins;
+  std::vector<float> sun;
+  // The beam on the sensor, per lux of direct normal illuminance, for each of
+  // CoefficientRequest::sun_directions (cos x glazing transmittance x visibility): sensors x
+  // directions.
+  std::vector<float> direct;
+  std::vector<StageTime> timings;
+  size_t elements = 0, window_elements = 0, hemicubes = 0, projections = 0;
+  gl::ContextInfo gl;
+};
+
+Coefficients computeCoefficients(const Scene& scene, const std::vector<Sensor>& sensors,
+                                 const CoefficientRequest& request, Progress& progress);
+
+// Weights of the sun bins for a sun direction: over the six nearest bins, the weights that
+// reproduce linear variation across the sky exactly (falling back to inverse-angle weights of
+// the three nearest where the bins are too few or in a line); they sum to 1.
+std::vector<std::pair<size_t, double>> sunBinWeights(const std::vector<sky::Enu>& bins,
+                                                     const sky::Enu& sun);
+
+}  // namespace dayflux::annual

@@ -1,0 +1,33 @@
+#include "cmd/annual_command.h"
+
+#include <cstdio>
+
+#include "io/annual_outputs.h"
+#include "io/output_files.h"
+
+namespace dayflux::cli {
+
+int runAnnualCommand(const AnnualCommand& command) {
+  Progress progress(command.quiet);
+  OutputFiles out(command.out_dir);
+  const annual::AnnualResult result = annual::runAnnual(command.request, progress);
+  out.write("annual.csv", annualCsv(result));
+  if (command.request.hourly) out.write("hourly.csv", hourlyCsv(result));
+  auto files = writeAnnualImages(result, command.images, out);
+  auto summary = annualSummary(command.request, result);
+  files.insert(files.begin(), "annual.csv");
+  summary["files"] = files;
+  out.write("summary.json", summary.dump(2) + "\n");
+  out.commit();
+  if (!command.quiet) {
+    for (const auto& w : result.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    std::fprintf(stderr,
+                 "done in %.2fs (coefficients %.2fs, %lld daylit hours %.2fs): sDA300/50%% %.1f %%, "
+                 "ASE1000,250h %.1f %% -> %s\n",
+                 result.total_seconds, result.coefficient_seconds, (long long)result.daylit_hours,
+                 result.hourly_seconds, result.sda, result.ase, command.out_dir.c_str());
+  }
+  return 0;
+}
+
+}  // namespace dayflux::cli
