@@ -64,6 +64,7 @@ nlohmann::ordered_json illuminanceStats(const std::vector<double>& lux, double r
 nlohmann::ordered_json solverJson(const SolverStats& s) {
   nlohmann::ordered_json j;
   j["shots"] = s.shots;
+  j["hemicubes"] = s.hemicubes;
   j["injected_lm"] = s.injected;
   j["absorbed_lm"] = s.absorbed;
   j["escaped_lm"] = s.escaped;
@@ -167,10 +168,15 @@ nlohmann::ordered_json summaryJson(const SolveRequest& request, const SolveResul
   nlohmann::ordered_json sensors;
   std::vector<double> all, pts, grid;
   std::vector<size_t> inside;
+  // Points inside geometry (a grid point in a cabinet) are flagged and left out of the
+  // statistics: they would only drag the minimum and the uniformity down to nothing.
   for (size_t i = 0; i < r.readings.size(); ++i) {
+    if (r.readings[i].inside_geometry) {
+      inside.push_back(i);
+      continue;
+    }
     all.push_back(r.readings[i].illuminance);
     (i < r.pts_count ? pts : grid).push_back(r.readings[i].illuminance);
-    if (r.readings[i].inside_geometry) inside.push_back(i);
   }
   sensors["all"] = illuminanceStats(all, reference);
   if (r.pts_count > 0) sensors["points"] = illuminanceStats(pts, reference);
