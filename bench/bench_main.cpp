@@ -109,18 +109,23 @@ Args parse(int argc, char** argv, int first) {
   return a;
 }
 
+// The back-end's context, or null (with a line saying why) where it does not work here.
+std::unique_ptr<gl::Context> contextOrNull(const std::string& backend) {
+  try {
+    return gl::createOffscreenContext(gl::parseBackend(backend));
+  } catch (const InternalError& e) {
+    std::printf("%-8s unavailable: %s\n", backend.c_str(), e.what());
+    return nullptr;
+  }
+}
+
 int benchHemicubes(const Args& a) {
   std::printf("%-8s %-22s %9s %6s %12s %12s %12s\n", "backend", "renderer", "elements", "N",
               "render ms", "integrate ms", "hemicubes/s");
   const Scene scene = benchRoom();
   for (const auto& b : a.backends) {
-    std::unique_ptr<gl::Context> ctx;
-    try {
-      ctx = gl::createOffscreenContext(gl::parseBackend(b));
-    } catch (const InternalError& e) {
-      std::printf("%-8s unavailable: %s\n", b.c_str(), e.what());
-      continue;
-    }
+    const std::unique_ptr<gl::Context> ctx = contextOrNull(b);
+    if (!ctx) continue;
     for (size_t target : a.elements) {
       MeshOptions mo;
       mo.element_size = sizeFor(scene, target);
@@ -157,13 +162,8 @@ int benchSolve(const Args& a) {
               "solve s", "shots/s");
   const Scene scene = benchRoom();
   for (const auto& b : a.backends) {
-    std::unique_ptr<gl::Context> ctx;
-    try {
-      ctx = gl::createOffscreenContext(gl::parseBackend(b));
-    } catch (const InternalError& e) {
-      std::printf("%-8s unavailable: %s\n", b.c_str(), e.what());
-      continue;
-    }
+    const std::unique_ptr<gl::Context> ctx = contextOrNull(b);
+    if (!ctx) continue;
     for (size_t target : a.elements) {
       MeshOptions mo;
       mo.element_size = sizeFor(scene, target);

@@ -83,7 +83,7 @@ glm::dmat4 cameraMatrix(const glm::dvec3& eye, const glm::dvec3& right, const gl
 }
 
 ItemBufferRenderer::ItemBufferRenderer(Context& context, const ItemGeometry& geometry)
-    : context_(context), cull_groups_(geometry.cull_groups) {
+    : context_(context), target_(context, GL_R32UI), cull_groups_(geometry.cull_groups) {
   const Api& gl = context_.api();
   const size_t tri_count = geometry.ids.size();
   DAYFLUX_CHECK_EQ(geometry.corners.size(), 3 * tri_count);
@@ -114,7 +114,7 @@ ItemBufferRenderer::ItemBufferRenderer(Context& context, const ItemGeometry& geo
     const uint32_t t = order[k];
     const uint8_t g = geometry.groups[t];
     DAYFLUX_CHECK_LT(g, 32);
-    if (ranges_.empty() || ranges_.back().group != g) ranges_.push_back({g, int(3 * k), 0});
+    if (ranges_.empty() || ranges_.back().group != g) ranges_.push_back({g, int(3 * k), 0, 0, 0});
     ranges_.back().count += 3;
     for (int c = 0; c < 3; ++c) {
       const glm::dvec3 p = geometry.corners[3 * t + c] - origin_;
@@ -179,9 +179,6 @@ ItemBufferRenderer::ItemBufferRenderer(Context& context, const ItemGeometry& geo
 
 ItemBufferRenderer::~ItemBufferRenderer() {
   const Api& gl = context_.api();
-  if (fbo_) gl.DeleteFramebuffers(1, &fbo_);
-  if (colour_rb_) gl.DeleteRenderbuffers(1, &colour_rb_);
-  if (depth_rb_) gl.DeleteRenderbuffers(1, &depth_rb_);
   if (vbo_) gl.DeleteBuffers(1, &vbo_);
   if (table_texture_) gl.DeleteTextures(1, &table_texture_);
   if (table_buffer_) gl.DeleteBuffers(1, &table_buffer_);
@@ -189,40 +186,11 @@ ItemBufferRenderer::~ItemBufferRenderer() {
   if (program_) gl.DeleteProgram(program_);
 }
 
-void ItemBufferRenderer::ensureFramebuffer(int width, int height) {
-  if (fbo_ && width == fb_width_ && height == fb_height_) return;
-  const Api& gl = context_.api();
-  if (!fbo_) {
-    gl.GenFramebuffers(1, &fbo_);
-    gl.GenRenderbuffers(1, &colour_rb_);
-    gl.GenRenderbuffers(1, &depth_rb_);
-  }
-  gl.BindRenderbuffer(GL_RENDERBUFFER, colour_rb_);
-  gl.RenderbufferStorage(GL_RENDERBUFFER, GL_R32UI, width, height);
-  gl.BindRenderbuffer(GL_RENDERBUFFER, depth_rb_);
-  gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width, height);
-  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
-  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_rb_);
-  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb_);
-  const GLenum status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
-  if (status != GL_FRAMEBUFFER_COMPLETE) {
-    throw InternalError("item buffer framebuffer " + std::to_string(width) + "x" +
-                        std::to_string(height) + " incomplete (status " + std::to_string(status) +
-                        ")");
-  }
-  fb_width_ = width;
-  fb_height_ = height;
-}
-
 void ItemBufferRenderer::render(const std::vector<View>& views, int width, int height,
                                 uint32_t group_mask, uint32_t resolve_roles,
                                 std::vector<uint32_t>& ids) {
   const Api& gl = context_.api();
-  ensureFramebuffer(width, height);
-  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
-  const GLenum draw_buffer = GL_COLOR_ATTACHMENT0;
-  gl.DrawBuffers(1, &draw_buffer);
-  gl.Viewport(0, 0, width, height);
+  target_.bind(width, height);
   gl.Disable(GL_SCISSOR_TEST);
   const GLuint zero[4] = {0, 0, 0, 0};
   gl.ClearBufferuiv(GL_COLOR, 0, zero);

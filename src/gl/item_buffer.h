@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "gl/context.h"
+#include "gl/framebuffer.h"
 
 namespace dayflux::gl {
 
@@ -53,14 +54,11 @@ class ItemBufferRenderer {
   Context& context() { return context_; }
 
  private:
-  void ensureFramebuffer(int width, int height);
-
   Context& context_;
   glm::dvec3 origin_;
   unsigned program_ = 0, vao_ = 0, vbo_ = 0, table_buffer_ = 0, table_texture_ = 0;
   int view_projection_location_ = -1, resolve_location_ = -1, table_location_ = -1;
-  unsigned fbo_ = 0, colour_rb_ = 0, depth_rb_ = 0;
-  int fb_width_ = 0, fb_height_ = 0;
+  Framebuffer target_;
   struct Range {
     uint8_t group;
     int first, count;  // in vertices

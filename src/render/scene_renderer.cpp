@@ -38,7 +38,7 @@ std::vector<float> outsideTable(const OutsideLuminance& outside, int width, int 
 
 SceneRenderer::SceneRenderer(gl::Context& context, const Scene& scene, const Mesh& mesh,
                              FresnelModel fresnel)
-    : context_(context), vertex_count_(mesh.vertices.size()) {
+    : context_(context), vertex_count_(mesh.vertices.size()), target_(context, GL_RGBA32F) {
   const gl::Api& gl = context_.api();
   glm::dvec3 lo(1e300), hi(-1e300);
   for (const auto& v : mesh.vertices) {
@@ -127,9 +127,6 @@ SceneRenderer::~SceneRenderer() {
   if (vao_) gl.DeleteVertexArrays(1, &vao_);
   if (sky_vao_) gl.DeleteVertexArrays(1, &sky_vao_);
   if (sky_texture_) gl.DeleteTextures(1, &sky_texture_);
-  if (fbo_) gl.DeleteFramebuffers(1, &fbo_);
-  if (colour_rb_) gl.DeleteRenderbuffers(1, &colour_rb_);
-  if (depth_rb_) gl.DeleteRenderbuffers(1, &depth_rb_);
   for (unsigned p : {surface_program_, glass_program_, sky_program_}) {
     if (p) gl.DeleteProgram(p);
   }
@@ -159,40 +156,13 @@ void SceneRenderer::setBackground(const std::vector<float>& rgb, int width, int 
   gl.BindTexture(GL_TEXTURE_2D, 0);
 }
 
-void SceneRenderer::ensureFramebuffer(int width, int height) {
-  if (fbo_ && width == fb_width_ && height == fb_height_) return;
-  const gl::Api& gl = context_.api();
-  if (!fbo_) {
-    gl.GenFramebuffers(1, &fbo_);
-    gl.GenRenderbuffers(1, &colour_rb_);
-    gl.GenRenderbuffers(1, &depth_rb_);
-  }
-  gl.BindRenderbuffer(GL_RENDERBUFFER, colour_rb_);
-  gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA32F, width, height);
-  gl.BindRenderbuffer(GL_RENDERBUFFER, depth_rb_);
-  gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width, height);
-  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
-  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_rb_);
-  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb_);
-  if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-    throw InternalError("view framebuffer " + std::to_string(width) + "x" + std::to_string(height) +
-                        " incomplete");
-  }
-  fb_width_ = width;
-  fb_height_ = height;
-}
-
 FloatImage SceneRenderer::render(const ViewCamera& camera, Transitions transitions) {
   if (camera.width < 1 || camera.height < 1 || camera.width > 16384 || camera.height > 16384) {
     throw InternalError("view size " + std::to_string(camera.width) + "x" +
                         std::to_string(camera.height) + " out of range");
   }
   const gl::Api& gl = context_.api();
-  ensureFramebuffer(camera.width, camera.height);
-  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
-  const GLenum draw_buffer = GL_COLOR_ATTACHMENT0;
-  gl.DrawBuffers(1, &draw_buffer);
-  gl.Viewport(0, 0, camera.width, camera.height);
+  target_.bind(camera.width, camera.height);
   gl.Disable(GL_SCISSOR_TEST);
   const GLfloat clear[4] = {0, 0, 0, 0};
   gl.ClearBufferfv(GL_COLOR, 0, clear);

@@ -11,6 +11,7 @@
 
 #include "daylight/glazing.h"
 #include "gl/context.h"
+#include "gl/framebuffer.h"
 #include "io/images.h"
 #include "scene/mesh.h"
 #include "scene/scene.h"
@@ -59,8 +60,6 @@ class SceneRenderer {
     std::vector<float> table;  // 33 samples of T over cos theta
     glm::vec3 tint{1};
   };
-  void ensureFramebuffer(int width, int height);
-
   gl::Context& context_;
   glm::dvec3 origin_{0};
   size_t vertex_count_ = 0;
@@ -68,8 +67,7 @@ class SceneRenderer {
   unsigned vao_ = 0, position_vbo_ = 0, value_vbo_ = 0, index_buffer_ = 0;
   unsigned sky_vao_ = 0, sky_texture_ = 0;
   bool has_background_ = false;
-  unsigned fbo_ = 0, colour_rb_ = 0, depth_rb_ = 0;
-  int fb_width_ = 0, fb_height_ = 0;
+  gl::Framebuffer target_;
   int single_first_ = 0, single_count_ = 0;  // single-sided opaque surfaces
   int double_first_ = 0, double_count_ = 0;  // faces of double-sided surfaces (culled)
   int transition_first_ = 0, transition_count_ = 0;
