@@ -33,13 +33,19 @@ std::string annualCsv(const annual::AnnualResult& r) {
 
 std::string hourlyCsv(const annual::AnnualResult& r) {
   std::string out = "month,day,hour";
-  for (size_t s = 0; s < r.sensors.size(); ++s) out += ",s" + std::to_string(s);
+  for (size_t s = 0; s < r.sensors.size(); ++s) {
+    out += ",s";
+    out += std::to_string(s);
+  }
   out += "\n";
   const size_t hours = r.epw.records.size();
   for (size_t h = 0; h < hours; ++h) {
     const auto& rec = r.epw.records[h];
     out += std::to_string(rec.month) + "," + std::to_string(rec.day) + "," + std::to_string(rec.hour);
-    for (size_t s = 0; s < r.sensors.size(); ++s) out += "," + num(r.hourly[s * hours + h], "%.6g");
+    for (size_t s = 0; s < r.sensors.size(); ++s) {
+      out += ',';
+      out += num(r.hourly[s * hours + h], "%.6g");
+    }
     out += "\n";
   }
   return out;
