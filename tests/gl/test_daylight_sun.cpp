@@ -235,3 +235,34 @@ TEST_CASE("sun: a window modelled facing outwards is turned round, with a warnin
   CHECK(turned.sun_flux == doctest::Approx(right.sun_flux).epsilon(1e-9));
   for (const auto& w : right.warnings) CHECK(w.find("turned it round") == std::string::npos);
 }
+
+TEST_CASE("sun: a sensor inside a closed cabinet is flagged and left out of the statistics") {
+  test::SceneBuilder sb;
+  const int grey = sb.material(glm::dvec3(0.5));
+  const int lum = sb.material(glm::dvec3(0.5), glm::dvec3(500));
+  sb.boxInside({0, 0, 0}, {4, 3, 4}, grey);
+  sb.rectangle({1.5, 2.99, 1.5}, {1, 0, 0}, {0, 0, 1}, lum, Role::Interior, "panel");
+  // A closed cabinet (faces out) from 0.5 to 1.5 m: its inside sees only backs of faces.
+  const glm::dvec3 lo(0.5, 0, 0.5), hi(1.5, 1, 1.5);
+  const glm::dvec3 dx(1, 0, 0), dy(0, 1, 0), dz(0, 0, 1);
+  sb.rectangle(lo, dx, dz, grey);                      // bottom, faces -y
+  sb.rectangle({0.5, 1, 0.5}, dz, dx, grey);           // top, faces +y
+  sb.rectangle(lo, dz, dy, grey);                      // x-, faces -x
+  sb.rectangle({1.5, 0, 0.5}, dy, dz, grey);           // x+, faces +x
+  sb.rectangle(lo, dy, dx, grey);                      // z-, faces -z
+  sb.rectangle({0.5, 0, 1.5}, dx, dy, grey);           // z+, faces +z
+  SolveRequest req;
+  req.scene_path = "<test>";
+  req.daylight.sky = "none";
+  req.daylight.sky_given = true;
+  req.mesh.element_size = 0.2;
+  req.backend = test::testBackend();
+  Progress quiet(true);
+  const SolveResult r = solveScene(sb.build(), req, quiet,
+                                   {{{1.0, 0.5, 1.0}, {0, 1, 0}}, {{3, 0.8, 3}, {0, 1, 0}}});
+  CHECK(r.readings[0].inside_geometry);
+  CHECK_FALSE(r.readings[1].inside_geometry);
+  bool warned = false;
+  for (const auto& w : r.warnings) warned = warned || w.find("inside geometry") != std::string::npos;
+  CHECK(warned);
+}
