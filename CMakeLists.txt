@@ -69,3 +69,18 @@ if(DAYFLUX_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# The viewer (viewer/, dayflux-view): a walkthrough of a result and a teaching mode over the live
+# solver. Optional: on by default where GLFW is found, so the library and the command line build
+# without it. Its tests (tests/viewer/) need the viewer's targets, so they are added from here.
+find_package(glfw3 3.3 CONFIG QUIET)
+option(DAYFLUX_VIEWER "Build dayflux-view, the walkthrough and teaching viewer (needs GLFW)" ${glfw3_FOUND})
+if(DAYFLUX_VIEWER)
+  if(NOT glfw3_FOUND)
+    message(FATAL_ERROR "DAYFLUX_VIEWER is ON but GLFW 3.3 was not found (Debian: libglfw3-dev)")
+  endif()
+  add_subdirectory(viewer)
+  if(DAYFLUX_TESTS)
+    add_subdirectory(tests/viewer)
+  endif()
+endif()

@@ -74,6 +74,8 @@ class RadiositySolver {
   // Takes a single shot (the patch with the most unshot flux); false when nothing is left.
   // The viewer steps the solve with it.
   bool step();
+  // Photopic lm each patch has received and not yet shot (what step() picks the largest of).
+  const std::vector<double>& patchUnshot() const { return patch_unshot_; }
 
  private:
   struct RowEntry {
