@@ -70,6 +70,12 @@ if(DAYFLUX_TESTS)
   add_subdirectory(tests)
 endif()
 
+# libFuzzer targets for the glTF loader, the .pts reader and the option parser (scripts/fuzz.sh).
+option(DAYFLUX_FUZZ "Build the libFuzzer targets in fuzz/ (clang, with DAYFLUX_SANITIZE)" OFF)
+if(DAYFLUX_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
 # The viewer (viewer/, dayflux-view): a walkthrough of a result and a teaching mode over the live
 # solver. Optional: on by default where GLFW is found, so the library and the command line build
 # without it. Its tests (tests/viewer/) need the viewer's targets, so they are added from here.

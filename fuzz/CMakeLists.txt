@@ -52,3 +52,6 @@ foreach(name gltf pts options)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer -Wl,--as-needed)
 endforeach()
 target_sources(fuzz_gltf PRIVATE $<TARGET_OBJECTS:dayflux_fuzz_tinygltf>)
+# fuzz_gltf's heap budget leaves out what stb_image allocates (see fuzz_gltf.cpp).
+target_link_options(fuzz_gltf PRIVATE -Wl,--wrap=stbi_load_from_memory
+                    -Wl,--wrap=stbi_load_16_from_memory -Wl,--wrap=stbi_image_free)

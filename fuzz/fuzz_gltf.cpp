@@ -9,10 +9,25 @@
 //
 // Accepted outcomes: a Scene that keeps the loader's promises (checkScene), or an InputError of
 // one line starting with the path. Anything else is a bug: a crash or sanitizer report, another
-// exception (it escapes and aborts), a hang (-timeout), a large allocation (-rss_limit_mb /
-// -malloc_limit_mb). max_triangles is small so that a valid but huge mesh is refused cheaply.
+// exception (it escapes and aborts), a hang (-timeout), one huge allocation (-malloc_limit_mb),
+// or more live heap during one load than the budget (1 GiB). The last is what a file that makes
+// the loader repeat bounded work many times looks like (tests/test_regressions.cpp: primitives
+// sharing a zero-filled accessor each took 190 MB at this limit). max_triangles is 2 million, a
+// tenth of the command line's, so that the per-accessor and per-scene limits are reachable (an
+// accessor without data may hold 6 million zero positions, 144 MB) while a legitimate worst case
+// (those positions and 2 million triangles) stays below the budget. DAYFLUX_FUZZ_HEAP_MB
+// overrides the budget (to check that the oracle fires).
+//
+// What stb_image allocates while decoding a texture is not counted (the link wraps its entry
+// points, see CMakeLists.txt): the decoder's working memory for a malformed image is bounded by
+// the loader's checks before it (image size from the header, PNG chunks within the data:
+// tests/data/regressions/png-idat-length-past-end-allocates-2gb.gltf), and any single
+// allocation still counts against -malloc_limit_mb (the RSS limit, 2 GiB, unless given);
+// dayflux's own allocations all count.
+#include <sanitizer/allocator_interface.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -28,7 +43,36 @@
 
 namespace {
 
-constexpr size_t kMaxTriangles = 20000;
+constexpr size_t kMaxTriangles = 2'000'000;
+constexpr size_t kDefaultHeapBudgetMb = 1024;
+
+// Live heap during one load, from the sanitizer allocator's hooks. Blocks allocated before the
+// load and freed during it make `live` dip below zero; the peak is measured from the start.
+std::atomic<bool> g_tracking{false};
+thread_local int g_in_decoder = 0;  // > 0 inside stb_image (not counted)
+std::atomic<long long> g_live{0};
+std::atomic<long long> g_peak{0};
+
+void onMalloc(const volatile void*, size_t size) {
+  if (!g_tracking.load(std::memory_order_relaxed) || g_in_decoder > 0) return;
+  const long long now = g_live.fetch_add((long long)size, std::memory_order_relaxed) + (long long)size;
+  long long peak = g_peak.load(std::memory_order_relaxed);
+  while (now > peak && !g_peak.compare_exchange_weak(peak, now, std::memory_order_relaxed)) {
+  }
+}
+
+void onFree(const volatile void* p) {
+  if (!g_tracking.load(std::memory_order_relaxed) || g_in_decoder > 0 || p == nullptr) return;
+  g_live.fetch_sub((long long)__sanitizer_get_allocated_size(p), std::memory_order_relaxed);
+}
+
+size_t heapBudgetMb() {
+  static const size_t mb = [] {
+    const char* env = std::getenv("DAYFLUX_FUZZ_HEAP_MB");
+    return env != nullptr && std::atoll(env) > 0 ? size_t(std::atoll(env)) : kDefaultHeapBudgetMb;
+  }();
+  return mb;
+}
 
 std::string g_dir;
 
@@ -106,6 +150,39 @@ void checkScene(const dayflux::Scene& scene) {
 
 }  // namespace
 
+// -Wl,--wrap=...: tinygltf's calls into stb_image land here (what stb allocates, and frees with
+// stbi_image_free, stays out of the count).
+extern "C" {
+unsigned char* __real_stbi_load_from_memory(const unsigned char*, int, int*, int*, int*, int);
+unsigned short* __real_stbi_load_16_from_memory(const unsigned char*, int, int*, int*, int*, int);
+void __real_stbi_image_free(void*);
+
+unsigned char* __wrap_stbi_load_from_memory(const unsigned char* b, int n, int* x, int* y, int* c,
+                                            int req) {
+  ++g_in_decoder;
+  unsigned char* r = __real_stbi_load_from_memory(b, n, x, y, c, req);
+  --g_in_decoder;
+  return r;
+}
+unsigned short* __wrap_stbi_load_16_from_memory(const unsigned char* b, int n, int* x, int* y,
+                                                int* c, int req) {
+  ++g_in_decoder;
+  unsigned short* r = __real_stbi_load_16_from_memory(b, n, x, y, c, req);
+  --g_in_decoder;
+  return r;
+}
+void __wrap_stbi_image_free(void* p) {
+  ++g_in_decoder;
+  __real_stbi_image_free(p);
+  --g_in_decoder;
+}
+}
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  __sanitizer_install_malloc_and_free_hooks(&onMalloc, &onFree);
+  return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const bool glb_name = size > 0 && (data[0] & 4) != 0;
   const std::string path = dir() + (glb_name ? "/input.glb" : "/input.gltf");
@@ -113,12 +190,21 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
 
   dayflux::LoadOptions options;
   options.max_triangles = kMaxTriangles;
+  g_live = 0;
+  g_peak = 0;
+  g_tracking = true;
   try {
     const dayflux::Scene scene = dayflux::loadGltf(path, options);
+    g_tracking = false;
     checkScene(scene);
   } catch (const dayflux::InputError& e) {
+    g_tracking = false;
     dayflux::fuzz::expectCleanMessage(e.what(), path);
   }
+  const long long peak_mb = g_peak.load() >> 20;
+  expect(peak_mb <= (long long)heapBudgetMb(), "loadGltf's live heap exceeded the budget",
+         std::to_string(peak_mb) + " MB at its peak, budget " + std::to_string(heapBudgetMb()) +
+             " MB (DAYFLUX_FUZZ_HEAP_MB)");
   std::remove(path.c_str());
   return 0;
 }

@@ -201,6 +201,13 @@ def gltf_seeds():
     put("gltf", "truncated.glb", canonical[:60])
     put("gltf", "glb-json-only.glb", glb(compact(quad)))
 
+    # What the regression tests keep (tests/data/regressions), so the fuzzer starts from it.
+    regressions = os.path.join(ROOT, "tests", "data", "regressions")
+    for name in sorted(os.listdir(regressions)) if os.path.isdir(regressions) else []:
+        if name.endswith((".gltf", ".glb")):
+            with open(os.path.join(regressions, name), "rb") as f:
+                put("gltf", "regression-" + name, f.read())
+
 
 # --- .pts -------------------------------------------------------------------------------------
 

@@ -31,11 +31,6 @@ mkdir -p "$build"
 CC=clang CXX=clang++ cmake -S . -B "$build" -DDAYFLUX_FUZZ=ON -DDAYFLUX_SANITIZE=ON \
   -DDAYFLUX_TESTS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo ${FUZZ_CMAKE_ARGS:-} > "$build/configure.log" 2>&1 ||
   { cat "$build/configure.log" >&2; echo "fuzz.sh: configuring $build failed" >&2; exit 2; }
-if ! cmake --build "$build" --target help | grep -q 'fuzz_gltf'; then
-  echo "fuzz.sh: no fuzz targets in $build: the top-level CMakeLists.txt needs" \
-       "'if(DAYFLUX_FUZZ) add_subdirectory(fuzz) endif()' (fuzz/TOPLEVEL_SNIPPET.txt)" >&2
-  exit 2
-fi
 cmake --build "$build" -j"$jobs" --target "${fuzzers[@]/#/fuzz_}"
 
 work=${FUZZ_WORK:-$build/run-$(date +%Y%m%d-%H%M%S)}
@@ -75,7 +70,7 @@ for name in "${fuzzers[@]}"; do
     for r in $reproducers; do
       echo "fuzz.sh: reproducer: $r" >&2
       echo "  reproduce: $exe $r" >&2
-      echo "  minimise:  $exe -minimize_crash=1 -runs=100000 -exact_artifact_path=$r.min $r" >&2
+      echo "  minimise:  $exe -minimize_crash=1 -max_total_time=120 -exact_artifact_path=$r.min $r" >&2
     done
   fi
 done

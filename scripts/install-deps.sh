@@ -9,6 +9,8 @@ packages=(
   libopenexr-dev doctest-dev
   xvfb xauth
 )
+# --dev: what CI adds to check the code (scripts/fuzz.sh needs clang with libFuzzer).
+if [ "${1:-}" = "--dev" ]; then packages+=(clang libclang-rt-14-dev); fi
 if [ "$(id -u)" -ne 0 ]; then sudo=sudo; else sudo=; fi
 $sudo apt-get update -qq
 DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${packages[@]}"

@@ -4,7 +4,15 @@
 #
 # Mesa (llvmpipe, softpipe), LLVM's JIT and glvnd run inside the GL test processes without
 # sanitizer instrumentation; leaks allocated inside them are suppressed (scripts/lsan.supp). Any
-# other report (ASan, LSan, UBSan) fails the test it happens in, and so this script. Before the
+# other report (ASan, LSan, UBSan) fails the test it happens in, and so this script.
+#
+# EGL: libEGL_mesa dlcloses the DRI driver (swrast_dri.so, Mesa's gallium megadriver) in
+# eglTerminate, before LeakSanitizer looks at the heap at exit. What the driver still held then
+# shows up as "indirect leaks" allocated from an unmapped "<unknown module>", which no
+# suppression can name. The test processes therefore get the driver preloaded, so it stays
+# mapped (and what it holds stays reachable from its globals). ASan wants to be first in the
+# library list; verify_asan_link_order=0 lets the preload come before it, which is harmless here
+# (the preloaded driver defines no allocator, so malloc still resolves to ASan's). Before the
 # suite, three tiny programs built with the same flags check that a heap overflow, a leak and
 # signed overflow in code of ours do fail under these settings (so that a suppression or option
 # that hid everything would not pass unnoticed).
@@ -26,7 +34,16 @@ export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:check_initialization_order=1:
 export LSAN_OPTIONS=suppressions=$root/scripts/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 
-# The canaries: each must fail, with its report.
+preload=
+for dri in /usr/lib/*/dri/swrast_dri.so; do
+  if [ -f "$dri" ]; then preload=$dri; break; fi
+done
+if [ -n "$preload" ]; then
+  echo "sanitize.sh: preloading $preload into the tests (see the comment at the top)"
+  ASAN_OPTIONS=$ASAN_OPTIONS:verify_asan_link_order=0
+fi
+
+# The canaries, run exactly as the tests are: each must fail, with its report.
 cxx=$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$build/CMakeCache.txt")
 canary=$build/sanitizer-canary
 mkdir -p "$canary"
@@ -60,7 +77,7 @@ CPP
 "$cxx" -g -O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined \
   "$canary/canary.cpp" -o "$canary/canary"
 for kind in overflow leak ub; do
-  if "$canary/canary" "$kind" > "$canary/$kind.log" 2>&1; then
+  if LD_PRELOAD=${preload}${LD_PRELOAD:+:$LD_PRELOAD} "$canary/canary" "$kind" > "$canary/$kind.log" 2>&1; then
     echo "sanitize.sh: the $kind canary exited 0: the sanitizers would not catch this in our code" >&2
     cat "$canary/$kind.log" >&2
     exit 1
@@ -74,7 +91,8 @@ done
 echo "sanitize.sh: canaries caught (heap overflow, leak, signed overflow)"
 
 status=0
-ctest --test-dir "$build" --output-on-failure -j"$jobs" "$@" || status=$?
+LD_PRELOAD=${preload}${LD_PRELOAD:+:$LD_PRELOAD} \
+  ctest --test-dir "$build" --output-on-failure -j"$jobs" "$@" || status=$?
 end=$(date +%s)
 echo "sanitize.sh: build $((built - start)) s, tests $((end - built)) s, ctest exit $status"
 exit "$status"

@@ -31,6 +31,10 @@
 //  - Node roles apply to the node's own mesh only, not to its children (INTERFACE.md names the
 //    node of the primitive).
 //  - Warnings are one line each, without the file name (Scene::file carries it).
+//  - LoadOptions::max_triangles bounds the work a file causes, not only the triangles kept: the
+//    POSITION accessors read (3 x max_triangles vertices in all, each accessor read once however
+//    many primitives share it) and the triangles instanced, degenerate ones included (a file of
+//    a few hundred bytes could otherwise ask for gigabytes of zeros or hours of transforms).
 #include "scene/gltf_loader.h"
 
 #include <tiny_gltf.h>
@@ -70,7 +74,7 @@ constexpr double kMinTriangleArea = 1e-12;
 struct LocalPrimitive {
   bool usable = false;  // false: skipped, already warned about
   int position_accessor = -1;
-  std::vector<glm::dvec3> positions;
+  const std::vector<glm::dvec3>* positions = nullptr;  // in Loader::positions_
   std::vector<std::array<uint32_t, 3>> triangles;
 };
 
@@ -99,6 +103,16 @@ class Loader {
   MaterialTable materials_;  // fills scene_.materials
 
   std::map<std::pair<int, int>, LocalPrimitive> local_;
+  // POSITION data by accessor, read once however many primitives share the accessor. What a
+  // file makes the loader do must stay within LoadOptions::max_triangles however small the file:
+  // an accessor without a bufferView is zeros of any count (up to the per-accessor limit) for a
+  // few bytes of JSON, and primitives and nodes cost a few bytes each. So the positions read are
+  // limited in all (positions_read_), and every instance's triangles, degenerate ones included,
+  // count against the limit before they are transformed (instanced_triangles_, which also counts
+  // one for each primitive instance without triangles).
+  std::map<int, std::vector<glm::dvec3>> positions_;
+  size_t positions_read_ = 0;
+  size_t instanced_triangles_ = 0;
   size_t surfaces_without_material_ = 0;
   std::string first_surface_without_material_;
   bool warned_skin_ = false;
@@ -137,9 +151,22 @@ const LocalPrimitive& Loader::localPrimitive(int mesh, int primitive) {
                doesNotExist("accessor", pa, model_.accessors.size(), "accessors"));
   }
   lp.position_accessor = pa;
-  lp.positions =
-      accessors_.positions(pa, indexed("accessors", size_t(pa)) + " (POSITION of " + element + ")");
-  if (lp.positions.size() > std::numeric_limits<uint32_t>::max()) {
+  auto cached = positions_.find(pa);
+  if (cached == positions_.end()) {
+    const std::string who =
+        indexed("accessors", size_t(pa)) + " (POSITION of " + element + ")";
+    // An accessor over the per-accessor limit is refused by AccessorReader with its own message.
+    const size_t limit = 3 * options_.max_triangles + 2;
+    const size_t count = model_.accessors[size_t(pa)].count;
+    if (count <= limit && count > limit - std::min(limit, positions_read_)) {
+      diag_.fail(who, "the POSITION accessors hold more than " + std::to_string(limit) +
+                          " vertices in all (3 x LoadOptions::max_triangles)");
+    }
+    cached = positions_.emplace(pa, accessors_.positions(pa, who)).first;
+    positions_read_ += cached->second.size();
+  }
+  lp.positions = &cached->second;
+  if (lp.positions->size() > std::numeric_limits<uint32_t>::max()) {
     diag_.fail(element, "more than 2^32 - 1 vertices");
   }
 
@@ -154,14 +181,14 @@ const LocalPrimitive& Loader::localPrimitive(int mesh, int primitive) {
         indexed("accessors", size_t(prim.indices)) + " (indices of " + element + ")";
     indices = accessors_.indices(prim.indices, who);
     for (size_t i = 0; i < indices.size(); ++i) {
-      if (indices[i] >= lp.positions.size()) {
+      if (indices[i] >= lp.positions->size()) {
         diag_.fail(who, "index " + std::to_string(indices[i]) + " at element " + std::to_string(i) +
                             " is out of range (POSITION has " +
-                            std::to_string(lp.positions.size()) + " vertices)");
+                            std::to_string(lp.positions->size()) + " vertices)");
       }
     }
   }
-  const size_t n = indexed_prim ? indices.size() : lp.positions.size();
+  const size_t n = indexed_prim ? indices.size() : lp.positions->size();
   auto vertex = [&](size_t i) { return indexed_prim ? indices[i] : uint32_t(i); };
 
   size_t triangles = 0;
@@ -227,6 +254,19 @@ void Loader::addMeshInstance(int node_index, const glm::dmat4& world) {
 
   for (size_t k = 0; k < mesh.primitives.size(); ++k) {
     const LocalPrimitive& lp = localPrimitive(node.mesh, int(k));
+    // Counted before the work: each triangle, degenerate or not, and each primitive instance
+    // without triangles as one (nodes x primitives would otherwise be free).
+    const size_t work = lp.usable ? std::max<size_t>(1, lp.triangles.size()) : 1;
+    if (work > options_.max_triangles - instanced_triangles_) {
+      const bool padded = instanced_triangles_ > scene_.triangleCount();
+      diag_.fail("", "the scene has more than " + std::to_string(options_.max_triangles) +
+                         " triangles" +
+                         (padded ? " (counting degenerate ones, and one for each primitive "
+                                   "instance without triangles)"
+                                 : "") +
+                         " (LoadOptions::max_triangles)");
+    }
+    instanced_triangles_ += work;
     if (!lp.usable) continue;
     const tinygltf::Primitive& prim = mesh.primitives[k];
     const std::string prim_element =
@@ -255,24 +295,26 @@ void Loader::addMeshInstance(int node_index, const glm::dmat4& world) {
                                    : Role::Interior;
     surface.material = materials_.forRole(material, surface.role, surface.name);
 
-    const std::vector<glm::dvec3>& p = lp.positions;
-    std::vector<glm::dvec3> q(p.size());
-    for (size_t i = 0; i < p.size(); ++i) {
-      q[i] = linear * p[i] + translation;
-      if (!finite(q[i])) {
+    // Only the vertices the triangles use are transformed (an accessor may hold many more), each
+    // once per triangle that uses it: the work is bounded by the triangles counted above.
+    const std::vector<glm::dvec3>& p = *lp.positions;
+    auto transformed = [&](uint32_t i) {
+      const glm::dvec3 q = linear * p[i] + translation;
+      if (!finite(q)) {
         diag_.fail(indexed("accessors", size_t(lp.position_accessor)) + " (POSITION of " +
                        prim_element + ")",
                    "position " + std::to_string(i) + " is not finite after the transform of " +
-                       node_element + " " + formatVec(q[i]));
+                       node_element + " " + formatVec(q));
       }
-    }
+      return q;
+    };
     surface.triangles.reserve(lp.triangles.size());
     for (const auto& t : lp.triangles) {
       if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
         ++scene_.degenerate_triangles;
         continue;
       }
-      Triangle tri{{q[t[0]], q[t[1]], q[t[2]]}};
+      Triangle tri{{transformed(t[0]), transformed(t[1]), transformed(t[2])}};
       const double area = 0.5 * glm::length(glm::cross(tri.p[1] - tri.p[0], tri.p[2] - tri.p[0]));
       if (!(area >= kMinTriangleArea)) {
         ++scene_.degenerate_triangles;

@@ -32,11 +32,15 @@ double srgbToLinear(double c) {
   return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
 }
 
+bool isPng(const std::vector<unsigned char>& b) {
+  static const unsigned char kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  return b.size() >= 8 && std::memcmp(b.data(), kPng, 8) == 0;
+}
+
 // Width and height from a PNG or JPEG header without decoding, so that a texture too large to be
 // worth averaging is refused before stb allocates it. nullopt: not recognised (stb still tries).
 std::optional<std::pair<uint32_t, uint32_t>> peekImageSize(const std::vector<unsigned char>& b) {
-  static const unsigned char kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  if (b.size() >= 24 && std::memcmp(b.data(), kPng, 8) == 0 &&
+  if (b.size() >= 24 && isPng(b) &&
       std::memcmp(b.data() + 12, "IHDR", 4) == 0) {
     return std::make_pair(readBigEndian(&b[16], 4), readBigEndian(&b[20], 4));
   }
@@ -65,6 +69,21 @@ std::optional<std::pair<uint32_t, uint32_t>> peekImageSize(const std::vector<uns
     }
   }
   return std::nullopt;
+}
+
+// Whether every chunk of a PNG lies within its bytes (up to IEND). stb_image grows its buffer to
+// an IDAT chunk's declared length before reading it, so a 76-byte file declaring 2 GiB would make
+// it reserve that much (tests/data/regressions/png-idat-length-past-end-allocates-2gb.gltf).
+bool pngChunksFit(const std::vector<unsigned char>& b) {
+  size_t pos = 8;
+  while (pos + 8 <= b.size()) {
+    const uint64_t length = readBigEndian(&b[pos], 4);
+    if (length > b.size() - pos - 8 || b.size() - pos - 8 - length < 4) return false;  // + CRC
+    const bool end = std::memcmp(&b[pos + 4], "IEND", 4) == 0;
+    pos += 12 + size_t(length);
+    if (end) return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -131,6 +150,10 @@ std::optional<glm::dvec3> MaterialTable::textureMean(int texture, const std::str
              " pixels, too large to average");
       return mean;
     }
+  }
+  if (isPng(bytes) && !pngChunksFit(bytes)) {
+    ignore("is a PNG with a chunk that runs past the end of its data");
+    return mean;
   }
   tinygltf::Image image;
   std::string err, warn_text;
