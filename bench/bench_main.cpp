@@ -11,6 +11,7 @@
 //       a year of hours: daylight coefficients (by stage) and the hourly evaluation
 //
 // Prints a table; timings are the minimum over repeats where repeats are made.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -184,16 +185,20 @@ int benchSolve(const Args& a) {
   return 0;
 }
 
-int benchPipeline(int argc, char** argv) {
-  std::vector<std::string> args{"solve"};
+// The command line of `dayflux COMMAND` from the benchmark's own arguments after its mode, with
+// an --out of its own unless one is given.
+cli::Parsed parseCommand(const char* command, int argc, char** argv, const char* out) {
+  std::vector<std::string> args{command};
   for (int i = 2; i < argc; ++i) args.push_back(argv[i]);
-  bool has_out = false;
-  for (auto& s : args) has_out = has_out || s == "--out";
-  if (!has_out) {
+  if (std::find(args.begin(), args.end(), "--out") == args.end()) {
     args.push_back("--out");
-    args.push_back("/tmp/dayflux-bench-out");
+    args.push_back(out);
   }
-  const auto parsed = cli::parseArguments(args);
+  return cli::parseArguments(args);
+}
+
+int benchPipeline(int argc, char** argv) {
+  const auto parsed = parseCommand("solve", argc, argv, "/tmp/dayflux-bench-out");
   Progress progress(true);
   const SolveResult r = runSolve(parsed.solve.request, progress);
   std::printf("scene %s\nrenderer %s (%s)\nelements %zu (interior %zu, exterior %zu, window %zu, "
@@ -213,15 +218,7 @@ int benchPipeline(int argc, char** argv) {
 }
 
 int benchAnnual(int argc, char** argv) {
-  std::vector<std::string> args{"annual"};
-  for (int i = 2; i < argc; ++i) args.push_back(argv[i]);
-  bool has_out = false;
-  for (auto& s : args) has_out = has_out || s == "--out";
-  if (!has_out) {
-    args.push_back("--out");
-    args.push_back("/tmp/dayflux-bench-annual");
-  }
-  const auto parsed = cli::parseArguments(args);
+  const auto parsed = parseCommand("annual", argc, argv, "/tmp/dayflux-bench-annual");
   Progress progress(true);
   const annual::AnnualResult r = annual::runAnnual(parsed.annual.request, progress);
   const auto& c = r.coefficients;

@@ -71,7 +71,7 @@ WalkthroughRenderer::WalkthroughRenderer(gl::Context& context, const DisplayMesh
   element_source.insert(element_source.find('\n') + 1, "#define PER_ELEMENT 1\n");
   element_program_ = gl::buildProgram(gl, shaders::walk_surface_vert, element_source.c_str());
   glass_program_ = gl::buildProgram(gl, shaders::walk_surface_vert, shaders::view_glass_frag);
-  sky_program_ = gl::buildProgram(gl, shaders::view_sky_vert, shaders::walk_sky_frag);
+  sky_program_ = gl::buildProgram(gl, shaders::view_sky_vert, shaders::view_sky_frag);
   pick_program_ = gl::buildProgram(gl, shaders::walk_surface_vert, shaders::walk_pick_frag);
 
   std::vector<glm::vec3> positions;
@@ -293,6 +293,7 @@ void WalkthroughRenderer::draw(FrameTargets& targets, const ViewCamera& camera, 
                         &inverse[0][0]);
     gl.BindTexture(GL_TEXTURE_2D, sky_texture_);
     gl.Uniform1i(gl.GetUniformLocation(sky_program_, "sky"), 0);
+    gl.Uniform1f(gl.GetUniformLocation(sky_program_, "sky_alpha"), -1.0f);
     gl.BindVertexArray(sky_vao_);
     gl.DrawArrays(GL_TRIANGLES, 0, 3);
     gl.BindTexture(GL_TEXTURE_2D, 0);

@@ -3,12 +3,11 @@
 #include <string>
 #include <vector>
 
+#include "support.h"
+
 namespace dayflux::test {
 
-struct RunResult {
-  int status = -1;  // exit status
-  std::string out, err;
-};
+using RunResult = ProgramRun;
 
 // Runs DAYFLUX_EXE with `args` (no shell involved in the arguments themselves).
 RunResult runDayflux(const std::vector<std::string>& args);

@@ -8,16 +8,9 @@
 
 #include "io/images.h"
 #include "render/scene_renderer.h"
+#include "support.h"
 
 namespace dayflux::test {
-
-struct ProgramRun {
-  int status = -1;
-  std::string out, err;
-};
-
-// Runs `exe` with `args` (no shell) and collects its exit status and output.
-ProgramRun runProgram(const std::string& exe, const std::vector<std::string>& args);
 
 // examples/office.gltf solved with a work-plane grid (--grid 0.85:0.5 --no-images): the
 // directory ctest's fixture wrote (DAYFLUX_VIEWER_OFFICE), or else solved here once per process.
