@@ -26,7 +26,10 @@ build=$root/build-asan
 jobs=${JOBS:-$(nproc)}
 start=$(date +%s)
 
-cmake -S . -B "$build" -DDAYFLUX_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
+# -O1 -g1: what ASan recommends, with line numbers in reports (the build took 345 s on the 2-core
+# machine, against 567 s at -O2 -g; the tests ran as fast).
+cmake -S . -B "$build" -DDAYFLUX_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1"
 cmake --build "$build" -j"$jobs"
 built=$(date +%s)
 
