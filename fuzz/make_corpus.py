@@ -201,12 +201,16 @@ def gltf_seeds():
     put("gltf", "truncated.glb", canonical[:60])
     put("gltf", "glb-json-only.glb", glb(compact(quad)))
 
-    # What the regression tests keep (tests/data/regressions), so the fuzzer starts from it.
+    regression_seeds("gltf", (".gltf", ".glb"))
+
+
+def regression_seeds(kind, endings):
+    """What the regression tests keep (tests/data/regressions), so the fuzzer starts from it."""
     regressions = os.path.join(ROOT, "tests", "data", "regressions")
     for name in sorted(os.listdir(regressions)) if os.path.isdir(regressions) else []:
-        if name.endswith((".gltf", ".glb")):
+        if name.endswith(endings):
             with open(os.path.join(regressions, name), "rb") as f:
-                put("gltf", "regression-" + name, f.read())
+                put(kind, "regression-" + name, f.read())
 
 
 # --- .pts -------------------------------------------------------------------------------------
@@ -220,6 +224,7 @@ def pts_seeds():
     put("pts", "zero-direction.pts", "1 2 3 0 0 0\n")
     put("pts", "not-finite.pts", "0 0 0 0 1 0\nnan 0 0 0 1 0\n1e999 0 0 0 1 0\n")
     put("pts", "comment-only.pts", "# nothing here\n\n")
+    regression_seeds("pts", (".pts",))
 
 
 # --- command line -----------------------------------------------------------------------------
@@ -249,6 +254,7 @@ def options_seeds():
     args("bad-view", "solve", "room.gltf", "--view", "1,2:0,0,0:200", "--out", "out")
     args("given-twice", "solve", "room.gltf", "--hemicube", "64", "--hemicube", "9999999999")
     put("options", "nul-separated", b"solve\0room.gltf\0--date\x002024-13-45\0--out\0o")
+    regression_seeds("options", (".args",))
 
 
 if __name__ == "__main__":

@@ -14,9 +14,14 @@
 //  4. Copy the file into fuzz/corpus/<target>/ too, so the fuzzer starts from it.
 #include <doctest/doctest.h>
 
+#include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
+#include "cmd/options.h"
 #include "core/error.h"
+#include "io/pts.h"
 #include "scene/gltf_loader.h"
 
 using namespace dayflux;
@@ -114,4 +119,36 @@ TEST_CASE("regression: a PNG IDAT length past the end is refused before stb rese
     }
   }
   CHECK(warned == 1);
+}
+
+// --- a direction whose length overflows -------------------------------------------------------
+// Found by fuzz_options in CI's first fuzzing run: --view 0,1,0:1,-0.2,01e308:90 was accepted,
+// and its direction divided by its length, which overflows to infinity, became (0, -0, 0), a
+// camera looking nowhere. The .pts reader had the same division and called such a direction
+// "zero". Both now scale a direction by its largest component before normalising it
+// (unitDirection), so it is the unit vector it means: here straight along +z.
+namespace {
+std::vector<std::string> argumentsFile(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> args;
+  for (std::string line; std::getline(in, line);) args.push_back(line);
+  return args;
+}
+}  // namespace
+
+TEST_CASE("regression: a --view direction whose length overflows is the unit vector it means") {
+  const auto parsed = cli::parseArguments(argumentsFile(kRegressions + "view-direction-length-overflows.args"));
+  REQUIRE(parsed.solve.views.size() == 1);
+  const glm::dvec3 d = parsed.solve.views[0].direction;
+  CHECK(d.x == doctest::Approx(0).epsilon(1e-12));
+  CHECK(d.y == doctest::Approx(0).epsilon(1e-12));
+  CHECK(d.z == doctest::Approx(1).epsilon(1e-12));
+}
+
+TEST_CASE("regression: a .pts direction whose length overflows is the unit vector it means") {
+  const auto sensors = readPts(kRegressions + "pts-direction-length-overflows.pts");
+  REQUIRE(sensors.size() == 1);
+  CHECK(sensors[0].direction.x == doctest::Approx(0).epsilon(1e-12));
+  CHECK(sensors[0].direction.y == doctest::Approx(0).epsilon(1e-12));
+  CHECK(sensors[0].direction.z == doctest::Approx(1).epsilon(1e-12));
 }

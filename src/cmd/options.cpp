@@ -6,6 +6,7 @@
 #include <map>
 
 #include "core/error.h"
+#include "core/math.h"
 
 namespace dayflux::cli {
 
@@ -67,9 +68,9 @@ std::optional<ViewSpec> parseView(const std::string& text, const std::string& op
   v.position = parseTriple(text.substr(0, a), option, "position");
   v.direction = parseTriple(text.substr(a + 1, b - a - 1), option, "direction");
   v.fov_degrees = inRange(parseNumber(text.substr(b + 1), option), 1, 170, option, " deg");
-  const double len = glm::length(v.direction);
-  if (!(len > 1e-12)) throw InputError(option, "", "the view direction is zero");
-  v.direction /= len;
+  const auto unit = unitDirection(v.direction);
+  if (!unit) throw InputError(option, "", "the view direction is zero");
+  v.direction = *unit;
   return v;
 }
 

@@ -1,9 +1,23 @@
 #pragma once
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
 #include <glm/glm.hpp>
 
 namespace dayflux {
 
 inline constexpr double kPiValue = 3.14159265358979323846;
+
+// The unit vector along a direction given by a user, or nullopt where it is zero (below 1e-12)
+// or not finite. Scaled by its largest component first: the length of (1, 0, 1e308) overflows to
+// infinity, and dividing by it would give a zero "unit" vector.
+inline std::optional<glm::dvec3> unitDirection(const glm::dvec3& d) {
+  const double largest = std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)});
+  if (!(largest > 1e-12) || !std::isfinite(largest)) return std::nullopt;
+  const glm::dvec3 scaled = d / largest;
+  return scaled / glm::length(scaled);
+}
 
 // An orthonormal frame (t1, t2, n) with t1 x t2 = n: the local axes of a hemicube.
 struct Frame {

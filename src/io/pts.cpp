@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/math.h"
 
 namespace dayflux {
 
@@ -43,11 +44,9 @@ std::vector<Sensor> parsePts(const std::string& text, const std::string& name) {
                        "expected six numbers (x y z dx dy dz), found " + std::to_string(n));
     }
     const glm::dvec3 d(v[3], v[4], v[5]);
-    const double len = glm::length(d);
-    if (!(len > 1e-12) || !std::isfinite(len)) {
-      throw InputError(name, where, "the direction (dx dy dz) is zero");
-    }
-    sensors.push_back({{v[0], v[1], v[2]}, d / len});
+    const auto unit = unitDirection(d);
+    if (!unit) throw InputError(name, where, "the direction (dx dy dz) is zero");
+    sensors.push_back({{v[0], v[1], v[2]}, *unit});
   }
   if (sensors.empty()) throw InputError(name, "", "no sensor points in the file");
   return sensors;
