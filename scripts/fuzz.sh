@@ -9,7 +9,10 @@
 #   SECONDS  per fuzzer, default 30
 #   FUZZER   gltf, pts, options (default: all three, one after the other)
 # Environment: JOBS (build parallelism, default nproc), FUZZ_WORK (where corpora copies, logs
-# and artifacts go; default build-fuzz/run-<time>), FUZZ_CMAKE_ARGS (extra configure arguments).
+# and artifacts go; default build-fuzz/run-<time>), FUZZ_CMAKE_ARGS (extra configure arguments),
+# FUZZ_SEED (libFuzzer's -seed; default a new one each run). CI gives a fixed seed so that what it
+# explores is what a developer's run with the same seed explored (up to where time stops it), and
+# a new finding shows up on a developer's machine rather than as a CI failure nobody can repeat.
 #
 # Needs clang and libFuzzer: apt-get install -y clang libclang-rt-14-dev on Debian 12.
 set -euo pipefail
@@ -56,8 +59,10 @@ for name in "${fuzzers[@]}"; do
   dict=()
   if [ -f "fuzz/$name.dict" ]; then dict=(-dict="$root/fuzz/$name.dict"); fi
   status=0
+  seed=()
+  if [ -n "${FUZZ_SEED:-}" ]; then seed=(-seed="$FUZZ_SEED"); fi
   "$exe" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
-    "${dict[@]}" -artifact_prefix="$artifacts/" "$corpus" > "$log" 2>&1 || status=$?
+    "${seed[@]}" "${dict[@]}" -artifact_prefix="$artifacts/" "$corpus" > "$log" 2>&1 || status=$?
   final_stat() { sed -n "s/^stat::$1: *//p" "$log" | tail -1; }
   echo "fuzz.sh: fuzz_$name: exit $status, $(final_stat number_of_executed_units) runs," \
        "$(final_stat average_exec_per_sec) exec/s, $(final_stat new_units_added) new inputs," \
