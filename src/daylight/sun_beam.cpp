@@ -36,7 +36,7 @@ int probesOf(const Mesh& mesh, const Element& e, glm::dvec3 out[5]) {
 SunBeam::SunBeam(ItemScene& items, TransitionOptics& optics, const glm::dvec3& to_sun,
                  double normal_illuminance, const std::vector<glm::dvec3>& points,
                  const ProjectionOptions& options, RoleMask receiver_roles)
-    : items_(items), to_sun_(glm::normalize(to_sun)), normal_illuminance_(normal_illuminance) {
+    : to_sun_(glm::normalize(to_sun)), normal_illuminance_(normal_illuminance) {
   const Mesh& mesh = items.mesh();
   const double cell = mesh.element_size / (2 * options.cells_per_element);
   const ProjectionPlane plane(-to_sun_, items.boundsLow(), items.boundsHigh(),

@@ -57,7 +57,6 @@ class SunBeam {
     }
   };
 
-  ItemScene& items_;
   glm::dvec3 to_sun_;
   double normal_illuminance_;
   size_t projections_ = 0;

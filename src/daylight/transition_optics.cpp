@@ -3,7 +3,7 @@
 namespace dayflux {
 
 TransitionOptics::TransitionOptics(const Scene& scene, FresnelModel model)
-    : scene_(scene), model_(model) {
+    : scene_(scene) {
   for (size_t m = 0; m < scene.materials.size(); ++m) {
     if (!scene.materials[m].glazed) continue;
     Glazing g = scene.materials[m].glazing;

@@ -26,7 +26,6 @@ class TransitionOptics {
 
  private:
   const Scene& scene_;
-  FresnelModel model_;
   std::map<int, GlazingTransmittance> glazing_;  // by material
   std::map<int, std::vector<glm::dvec3>> tables_;
   std::vector<glm::dvec3> opening_table_;

@@ -559,7 +559,7 @@ std::string formatNumber(double value, int decimals) {
   if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);  // no -0
   const size_t start = s[0] == '-' ? 1 : 0;
   const size_t end = std::min(s.find('.'), s.size());
-  for (size_t i = end; i > start + 3; i -= 3) s.insert(i - 3, " ");
+  for (size_t i = end; i > start + 3; i -= 3) s.insert(i - 3, 1, ' ');
   return s;
 }
 

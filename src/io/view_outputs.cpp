@@ -47,7 +47,7 @@ std::vector<ViewCamera> viewsOf(const Scene& scene, const std::vector<ViewCamera
   for (size_t i = 0; i < views.size(); ++i) {
     for (size_t j = 0; j < i; ++j) {
       if (fileNameOf(views[j].name) == fileNameOf(views[i].name)) {
-        views[i].name += " " + std::to_string(i + 1);
+        views[i].name.append(1, ' ').append(std::to_string(i + 1));
         break;
       }
     }
