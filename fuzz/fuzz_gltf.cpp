@@ -19,11 +19,12 @@
 // overrides the budget (to check that the oracle fires).
 //
 // What stb_image allocates while decoding a texture is not counted (the link wraps its entry
-// points, see CMakeLists.txt): the decoder's working memory for a malformed image is bounded by
-// the loader's checks before it (image size from the header, PNG chunks within the data:
-// tests/data/regressions/png-idat-length-past-end-allocates-2gb.gltf), and any single
-// allocation still counts against -malloc_limit_mb (the RSS limit, 2 GiB, unless given);
-// dayflux's own allocations all count.
+// points, see CMakeLists.txt). The loader bounds it only for PNG and JPEG (image size from the
+// header, PNG chunks within the data: tests/data/regressions/
+// png-idat-length-past-end-allocates-2gb.gltf); the other formats stb reads reach it unchecked,
+// and one legitimately large texture (2^26 pixels) may take hundreds of MB inside the decoder.
+// Any single allocation still counts against -malloc_limit_mb (the RSS limit, 2 GiB, unless
+// given), and dayflux's own allocations all count.
 #include <sanitizer/allocator_interface.h>
 #include <unistd.h>
 

@@ -45,6 +45,7 @@ if [ -n "$preload" ]; then
   echo "sanitize.sh: preloading $preload into the tests (see the comment at the top)"
   ASAN_OPTIONS=$ASAN_OPTIONS:verify_asan_link_order=0
 fi
+test_preload=${preload}${LD_PRELOAD:+:$LD_PRELOAD}
 
 # The canaries, run exactly as the tests are: each must fail, with its report.
 cxx=$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$build/CMakeCache.txt")
@@ -80,7 +81,7 @@ CPP
 "$cxx" -g -O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined \
   "$canary/canary.cpp" -o "$canary/canary"
 for kind in overflow leak ub; do
-  if LD_PRELOAD=${preload}${LD_PRELOAD:+:$LD_PRELOAD} "$canary/canary" "$kind" > "$canary/$kind.log" 2>&1; then
+  if LD_PRELOAD=$test_preload "$canary/canary" "$kind" > "$canary/$kind.log" 2>&1; then
     echo "sanitize.sh: the $kind canary exited 0: the sanitizers would not catch this in our code" >&2
     cat "$canary/$kind.log" >&2
     exit 1
@@ -94,8 +95,7 @@ done
 echo "sanitize.sh: canaries caught (heap overflow, leak, signed overflow)"
 
 status=0
-LD_PRELOAD=${preload}${LD_PRELOAD:+:$LD_PRELOAD} \
-  ctest --test-dir "$build" --output-on-failure -j"$jobs" "$@" || status=$?
+LD_PRELOAD=$test_preload ctest --test-dir "$build" --output-on-failure -j"$jobs" "$@" || status=$?
 end=$(date +%s)
 echo "sanitize.sh: build $((built - start)) s, tests $((end - built)) s, ctest exit $status"
 exit "$status"

@@ -156,9 +156,10 @@ const LocalPrimitive& Loader::localPrimitive(int mesh, int primitive) {
     const std::string who =
         indexed("accessors", size_t(pa)) + " (POSITION of " + element + ")";
     // An accessor over the per-accessor limit is refused by AccessorReader with its own message.
+    // positions_read_ never exceeds the limit, so the sum cannot overflow.
     const size_t limit = 3 * options_.max_triangles + 2;
     const size_t count = model_.accessors[size_t(pa)].count;
-    if (count <= limit && count > limit - std::min(limit, positions_read_)) {
+    if (count <= limit && positions_read_ + count > limit) {
       diag_.fail(who, "the POSITION accessors hold more than " + std::to_string(limit) +
                           " vertices in all (3 x LoadOptions::max_triangles)");
     }
