@@ -10,8 +10,11 @@ target_compile_definitions(dayflux_tests PRIVATE DAYFLUX_TEST_DATA="${CMAKE_CURR
 doctest_discover_tests(dayflux_tests)
 
 # GL tests run once per back-end (Mitsuba style): the same test binary, told which context kind to
-# make through DAYFLUX_GL. A back-end that does not work on this machine makes the test exit 77,
-# which ctest reports as skipped rather than passed.
+# make by --gl=NAME. Each back-end's discovery needs its own EXTRA_ARGS: doctest names the include
+# file it writes after them, and two calls with the same arguments overwrite each other's list. A
+# back-end that does not work on this machine makes the test exit 77, which ctest reports as
+# skipped; CI sets DAYFLUX_GL_REQUIRED=1, which makes that a failure.
+set(DAYFLUX_GL_BACKENDS osmesa egl)
 file(GLOB DAYFLUX_GL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/test_*.cpp)
 if(DAYFLUX_GL_TESTS)
   add_executable(dayflux_gl_tests doctest_main.cpp support.cpp scene_builder.cpp ${DAYFLUX_GL_TESTS})
@@ -19,9 +22,15 @@ if(DAYFLUX_GL_TESTS)
   target_include_directories(dayflux_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(dayflux_gl_tests PRIVATE DAYFLUX_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                              DAYFLUX_EXAMPLES="${CMAKE_SOURCE_DIR}/examples")
-  foreach(backend osmesa egl)
-    doctest_discover_tests(dayflux_gl_tests TEST_PREFIX "${backend}: "
-      PROPERTIES ENVIRONMENT "DAYFLUX_GL=${backend}" SKIP_RETURN_CODE 77)
+  foreach(backend ${DAYFLUX_GL_BACKENDS})
+    doctest_discover_tests(dayflux_gl_tests TEST_PREFIX "${backend}: " EXTRA_ARGS "--gl=${backend}"
+      PROPERTIES SKIP_RETURN_CODE 77)
+    # The whole binary as one process: contexts made and destroyed by one test must not break
+    # the next one's.
+    add_test(NAME "${backend}: every GL test case in one process"
+             COMMAND dayflux_gl_tests "--gl=${backend}")
+    set_tests_properties("${backend}: every GL test case in one process" PROPERTIES
+                         SKIP_RETURN_CODE 77 RUN_SERIAL FALSE)
   endforeach()
 endif()
 

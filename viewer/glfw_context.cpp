@@ -10,11 +10,19 @@ namespace dayflux::viewer {
 namespace {
 std::string last_glfw_error;
 void onGlfwError(int, const char* description) { last_glfw_error = description ? description : "?"; }
+// glfwTerminate destroys every window, so GLFW is shut down only with the last context.
+int live_windows = 0;
+void releaseGlfw() {
+  if (--live_windows == 0) glfwTerminate();
+}
 }  // namespace
 
 GlfwContext::GlfwContext(const WindowOptions& options) {
   glfwSetErrorCallback(onGlfwError);
-  if (!glfwInit()) throw InternalError("glfw: cannot initialise (no display?): " + last_glfw_error);
+  if (live_windows == 0 && !glfwInit()) {
+    throw InternalError("glfw: cannot initialise (no display?): " + last_glfw_error);
+  }
+  ++live_windows;
   glfwDefaultWindowHints();
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
@@ -27,7 +35,7 @@ GlfwContext::GlfwContext(const WindowOptions& options) {
   window_ = glfwCreateWindow(options.width, options.height, options.title.c_str(), nullptr, nullptr);
   if (!window_) {
     const std::string reason = last_glfw_error;
-    glfwTerminate();
+    releaseGlfw();
     throw InternalError("glfw: no OpenGL 4.5 core window: " + reason);
   }
   makeCurrent();
@@ -37,17 +45,19 @@ GlfwContext::GlfwContext(const WindowOptions& options) {
     if (!blit_) throw InternalError("glfw: GL function glBlitFramebuffer not found");
   } catch (...) {
     glfwDestroyWindow(window_);
-    glfwTerminate();
+    releaseGlfw();
     throw;
   }
 }
 
 GlfwContext::~GlfwContext() {
   if (window_) glfwDestroyWindow(window_);
-  glfwTerminate();
+  releaseGlfw();
 }
 
-void GlfwContext::makeCurrent() { glfwMakeContextCurrent(window_); }
+bool GlfwContext::isCurrent() const { return glfwGetCurrentContext() == window_; }
+
+void GlfwContext::bind() const { glfwMakeContextCurrent(window_); }
 
 void GlfwContext::setSwapInterval(int interval) { glfwSwapInterval(interval); }
 

@@ -23,7 +23,6 @@ class GlfwContext final : public gl::Context {
   explicit GlfwContext(const WindowOptions& options);
   ~GlfwContext() override;
 
-  void makeCurrent() override;
   GLFWwindow* window() const { return window_; }
   // 0: no vsync (the benchmark), 1: vsync.
   void setSwapInterval(int interval);
@@ -32,6 +31,10 @@ class GlfwContext final : public gl::Context {
   void present(unsigned fbo, int width, int height);
   // The window's framebuffer size in pixels.
   void framebufferSize(int& width, int& height) const;
+
+ protected:
+  bool isCurrent() const override;
+  void bind() const override;
 
  private:
   GLFWwindow* window_ = nullptr;

@@ -3,6 +3,11 @@
 // (device platform first, for a headless GPU; Mesa's surfaceless platform otherwise) and, in the
 // viewer, a GLFW window. Everything drawn goes into framebuffer objects, so no back-end needs a
 // visible surface.
+//
+// Several contexts may live in one process, one after another or at once (a library user, the
+// viewer and a test each hold their own). `api()` makes its context current on the calling
+// thread before handing out the function table, so code that reaches GL through a context never
+// draws into another one by accident.
 #include <memory>
 #include <string>
 
@@ -27,12 +32,21 @@ class Context {
   Context(const Context&) = delete;
   Context& operator=(const Context&) = delete;
 
-  virtual void makeCurrent() = 0;
-  const Api& api() const { return api_; }
+  // Makes the context current on this thread (a no-op when it already is).
+  void makeCurrent() const {
+    if (!isCurrent()) bind();
+  }
+  const Api& api() const {
+    makeCurrent();
+    return api_;
+  }
   const ContextInfo& info() const { return info_; }
 
  protected:
   Context() = default;
+  virtual bool isCurrent() const = 0;
+  // Throws InternalError when the context cannot be made current.
+  virtual void bind() const = 0;
   // Loads the function table and reads the vendor strings; throws InternalError if the context
   // is not a usable 4.5 core context. Call with the context current.
   void initialise(const std::string& backend, const std::function<void*(const char*)>& lookup);

@@ -6,6 +6,8 @@
 #include <EGL/eglext.h>
 
 #include <cstring>
+#include <map>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -30,6 +32,46 @@ std::string eglErrorText(EGLint e) {
   return buf;
 }
 
+// EGL hands out one EGLDisplay per native display, and eglTerminate on it destroys every context
+// made on it, not just the caller's. Each context therefore holds a reference to its display,
+// and the display is terminated only when the last context (or failed attempt) lets it go.
+class DisplayReferences {
+ public:
+  // Initialises the display on its first reference; false (and no reference) if it fails.
+  static bool acquire(EGLDisplay display) {
+    std::lock_guard<std::mutex> lock(mutex());
+    int& count = counts()[display];
+    if (count == 0) {
+      EGLint major = 0, minor = 0;
+      if (!eglInitialize(display, &major, &minor)) {
+        counts().erase(display);
+        return false;
+      }
+    }
+    ++count;
+    return true;
+  }
+  static void release(EGLDisplay display) {
+    std::lock_guard<std::mutex> lock(mutex());
+    auto it = counts().find(display);
+    if (it == counts().end()) return;
+    if (--it->second == 0) {
+      counts().erase(it);
+      eglTerminate(display);
+    }
+  }
+
+ private:
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  static std::map<EGLDisplay, int>& counts() {
+    static std::map<EGLDisplay, int> c;
+    return c;
+  }
+};
+
 class EglContextImpl final : public Context {
  public:
   EglContextImpl() {
@@ -49,13 +91,16 @@ class EglContextImpl final : public Context {
     throw InternalError("egl: " + why);
   }
   ~EglContextImpl() override {
-    if (display_ != EGL_NO_DISPLAY) {
-      eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-      if (context_ != EGL_NO_CONTEXT) eglDestroyContext(display_, context_);
-      eglTerminate(display_);
-    }
+    if (display_ == EGL_NO_DISPLAY) return;
+    // Only this context is let go: another one current on this thread stays current.
+    if (isCurrent()) eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    if (context_ != EGL_NO_CONTEXT) eglDestroyContext(display_, context_);
+    DisplayReferences::release(display_);
   }
-  void makeCurrent() override {
+
+ protected:
+  bool isCurrent() const override { return eglGetCurrentContext() == context_; }
+  void bind() const override {
     if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) {
       throw InternalError("egl: eglMakeCurrent failed (" + eglErrorText(eglGetError()) + ")");
     }
@@ -99,14 +144,13 @@ class EglContextImpl final : public Context {
   }
 
   bool tryDisplay(const std::string& kind, std::string& why) {
-    EGLint major = 0, minor = 0;
-    if (!eglInitialize(display_, &major, &minor)) {
+    if (!DisplayReferences::acquire(display_)) {
       why += (why.empty() ? "" : "; ") + kind + ": eglInitialize failed";
       return false;
     }
     if (!eglBindAPI(EGL_OPENGL_API)) {
       why += "; " + kind + ": desktop OpenGL not offered";
-      eglTerminate(display_);
+      DisplayReferences::release(display_);
       return false;
     }
     const EGLint config_attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE,
@@ -118,7 +162,7 @@ class EglContextImpl final : public Context {
     if (!eglChooseConfig(display_, config_attribs, &config, 1, &n) || n < 1) {
       if (!no_config) {
         why += "; " + kind + ": no OpenGL config";
-        eglTerminate(display_);
+        DisplayReferences::release(display_);
         return false;
       }
       config = EGL_NO_CONFIG_KHR;
@@ -130,19 +174,27 @@ class EglContextImpl final : public Context {
     if (context_ == EGL_NO_CONTEXT) {
       why += "; " + kind + ": eglCreateContext 4.5 core failed (" +
              eglErrorText(eglGetError()) + ")";
-      eglTerminate(display_);
+      DisplayReferences::release(display_);
       return false;
     }
     if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) {
       why += "; " + kind + ": surfaceless eglMakeCurrent failed";
       eglDestroyContext(display_, context_);
       context_ = EGL_NO_CONTEXT;
-      eglTerminate(display_);
+      DisplayReferences::release(display_);
       return false;
     }
-    initialise(kind, [](const char* name) {
-      return reinterpret_cast<void*>(eglGetProcAddress(name));
-    });
+    try {
+      initialise(kind, [](const char* name) {
+        return reinterpret_cast<void*>(eglGetProcAddress(name));
+      });
+    } catch (...) {
+      eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+      eglDestroyContext(display_, context_);
+      context_ = EGL_NO_CONTEXT;
+      DisplayReferences::release(display_);
+      throw;
+    }
     return true;
   }
 

@@ -30,7 +30,10 @@ class OSMesaContextImpl final : public Context {
   ~OSMesaContextImpl() override {
     if (ctx_) OSMesaDestroyContext(ctx_);
   }
-  void makeCurrent() override {
+
+ protected:
+  bool isCurrent() const override { return OSMesaGetCurrentContext() == ctx_; }
+  void bind() const override {
     if (!OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
       throw InternalError("osmesa: OSMesaMakeCurrent failed");
     }
@@ -38,7 +41,8 @@ class OSMesaContextImpl final : public Context {
 
  private:
   OSMesaContext ctx_ = nullptr;
-  std::array<unsigned char, 4> buffer_{};
+  // OSMesa writes into it only through the default framebuffer, which nothing draws into.
+  mutable std::array<unsigned char, 4> buffer_{};
 };
 
 }  // namespace

@@ -41,9 +41,13 @@ void requireDisplay() {
     return true;
   }();
   if (!ok) {
-    std::fprintf(stderr, "skipping: no X display (run under xvfb-run)\n");
+    // CI requires every back-end (DAYFLUX_GL_REQUIRED=1): there a missing display fails.
+    const char* required = std::getenv("DAYFLUX_GL_REQUIRED");
+    const bool fail = required && *required && std::string(required) != "0";
+    std::fprintf(stderr, "%s: no X display (run under xvfb-run)\n",
+                 fail ? "FAILED, the GLFW back-end is required" : "skipping");
     std::fflush(stderr);
-    std::_Exit(77);
+    std::_Exit(fail ? 1 : 77);
   }
 }
 

@@ -16,7 +16,8 @@ namespace dayflux::test {
 // directory ctest's fixture wrote (DAYFLUX_VIEWER_OFFICE), or else solved here once per process.
 const std::string& officeResult();
 
-// Ends the test with status 77 (skipped) when no X display can be opened (not under Xvfb).
+// Ends the test with status 77 (skipped) when no X display can be opened (not under Xvfb), or
+// with status 1 where DAYFLUX_GL_REQUIRED is set.
 void requireDisplay();
 
 struct Picture {
