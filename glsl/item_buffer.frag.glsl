@@ -9,9 +9,30 @@ flat in uint v_flags;
 in vec2 v_locate;
 uniform uint resolve_roles;
 uniform usamplerBuffer triangle_table;
+// Coincident surfaces tie in depth, and rounding would pick either. Of two facing opposite ways
+// (a floor on the ceiling below, the two faces of a party wall) the one whose front faces the eye
+// is the one seen: back faces are pushed `back_push` metres further along the view (reversed Z,
+// so further is smaller depth). Of two facing the same way, the pass's yielding roles lose (an
+// outer skin left on an inner floor loses to the floor inside): their front faces are pushed
+// half as far. Perspective views: depth = near / d, with d = 1 / w; parallel views: depth falls
+// by ortho_depth_per_metre per metre.
+uniform float back_push;
+uniform uint yielding_roles;
+uniform float ortho_depth_per_metre;  // 0 for a perspective view
+layout(depth_less) out float gl_FragDepth;
 layout(location = 0) out uint item_id;
 void main() {
   uint role = v_flags & 15u;
+  bool yields = (yielding_roles & (1u << role)) != 0u;
+  float push = gl_FrontFacing ? (yields ? 0.5 * back_push : 0.0) : back_push;
+  float depth = gl_FragCoord.z;
+  if (ortho_depth_per_metre > 0.0) {
+    depth -= push * ortho_depth_per_metre;
+  } else {
+    float d = 1.0 / gl_FragCoord.w;
+    depth *= d / (d + push);
+  }
+  gl_FragDepth = depth;
   if ((resolve_roles & (1u << role)) == 0u) {
     item_id = v_item;
     return;

@@ -414,10 +414,9 @@ Coefficients computeCoefficients(const Scene& scene_in, const std::vector<Sensor
   out.sun.assign(sensors.size() * B, 0.0f);
   out.direct.assign(sensors.size() * H, 0.0f);
   {
-    HybridOptions measuring = solve.solver.hybrid;
-    measuring.exact_unoccluded = measuring.enabled;
     const HemicubeLayout layout(solve.sensor_hemicube);
-    HemicubeIntegrator integrator(layout, items, measuring);
+    HemicubeIntegrator integrator(layout, items,
+                                  measuringOptions(solve.solver.hybrid, solve.sensor_exact));
     std::vector<uint32_t> ids, beyond;
     std::vector<double> e(S);
     std::vector<double> factor(mesh.elements.size(), -1.0);
@@ -428,17 +427,11 @@ Coefficients computeCoefficients(const Scene& scene_in, const std::vector<Sensor
     for (size_t si = 0; si < sensors.size(); ++si) {
       const Sensor& sensor = sensors[si];
       const Frame frame = Frame::fromNormal(sensor.direction);
-      items.renderHemicube(layout, sensor.position, frame, DrawSet{}, ids);
+      items.renderHemicube(layout, sensor.position, frame, sensorDrawSet(), ids);
       ++out.hemicubes;
-      double enclosed = 0;
       bool through = false;
-      for (size_t c = 0; c < ids.size(); ++c) {
-        if (!items.isElement(ids[c])) continue;
-        const Element& k = mesh.elements[ids[c] - 1];
-        if (k.role != Role::Exterior) enclosed += layout.deltaFormFactor(c);
-        through = through || isTransition(k.role);
-      }
-      const bool outdoors = enclosed < 0.5;
+      for (uint32_t id : ids) through = through || (items.isElement(id) && isTransition(mesh.elements[id - 1].role));
+      const bool outdoors = surroundingsOf(items, layout, ids, sensor.position).outdoors();
       if (through) {
         items.renderHemicube(layout, sensor.position, frame, beyond_draw, beyond);
         ++out.hemicubes;
@@ -478,7 +471,7 @@ Coefficients computeCoefficients(const Scene& scene_in, const std::vector<Sensor
       };
       std::fill(e.begin(), e.end(), 0.0);
       glm::dvec3 empty;
-      const auto& shares = integrator.integrate(ids, sensor.position, frame, kAllRoles, nullptr, &empty);
+      const auto& shares = integrator.integrate(ids, sensor.position, frame, sensorSources(outdoors), nullptr, &empty);
       std::vector<uint32_t> marked;
       for (const HemicubeShare& s : shares) {
         const Element& k = mesh.elements[s.element];

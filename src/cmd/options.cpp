@@ -112,6 +112,8 @@ accuracy and speed:
   --tolerance F              stop when unshot flux < F of the flux put in (default 0.01)
   --hybrid-cells N           elements under N hemicube cells are settled by a ray (default 128)
   --no-hybrid                count cells only (shows the aliasing the hybrid step removes)
+  --no-exact-view            sensors read the hemicube's cells and rays only, not the exact
+                             form factors of elements in full view (for validating the hemicube)
   --fresnel exact|schlick    glazing angular transmittance model (default exact)
   --gl auto|osmesa|egl       OpenGL back-end (default auto: EGL, then OSMesa)
 
@@ -254,6 +256,8 @@ Parsed parseArguments(const std::vector<std::string>& args) {
       cmd.quiet = true;
     } else if (a == "--no-hybrid") {
       r.solver.hybrid.enabled = false;
+    } else if (a == "--no-exact-view") {
+      r.sensor_exact = false;
     } else if (a == "--hourly") {
       if (!annual) throw InputError("option --hourly", "", "is for dayflux annual");
       ar.hourly = true;

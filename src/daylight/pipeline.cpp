@@ -170,7 +170,7 @@ SolveResult solveScene(Scene scene_in, const SolveRequest& request, Progress& pr
 
   if (!result.sensors.empty()) {
     progress.begin("sensors", double(result.sensors.size()));
-    SensorMeter meter(items, request.sensor_hemicube, request.solver.hybrid);
+    SensorMeter meter(items, request.sensor_hemicube, request.solver.hybrid, request.sensor_exact);
     DaylightView view(items, outside, optics, result.exitance, sun.get());
     size_t inside = 0;
     for (size_t i = 0; i < result.sensors.size(); ++i) {

@@ -25,6 +25,9 @@ struct SolveRequest {
   MeshOptions mesh;
   SolverOptions solver;             // hemicube, tolerance, hybrid
   int sensor_hemicube = 256;        // the virtual photometers' resolution
+  // Sensors credit elements in full view with their exact form factors; off, they read the
+  // hemicube's cells and the hybrid step's rays alone (--no-exact-view, for validation).
+  bool sensor_exact = true;
   int window_hemicube = 0;          // 0: the solver's
   double projection_cells = 10;     // projection cells per element edge
   FresnelModel fresnel = FresnelModel::Exact;

@@ -83,7 +83,10 @@ glm::dmat4 cameraMatrix(const glm::dvec3& eye, const glm::dvec3& right, const gl
 }
 
 ItemBufferRenderer::ItemBufferRenderer(Context& context, const ItemGeometry& geometry)
-    : context_(context), target_(context, GL_R32UI), cull_groups_(geometry.cull_groups) {
+    : context_(context),
+      target_(context, GL_R32UI),
+      cull_groups_(geometry.cull_groups),
+      back_face_push_(geometry.back_face_push) {
   const Api& gl = context_.api();
   const size_t tri_count = geometry.ids.size();
   DAYFLUX_CHECK_EQ(geometry.corners.size(), 3 * tri_count);
@@ -146,6 +149,9 @@ ItemBufferRenderer::ItemBufferRenderer(Context& context, const ItemGeometry& geo
   view_projection_location_ = gl.GetUniformLocation(program_, "view_projection");
   resolve_location_ = gl.GetUniformLocation(program_, "resolve_roles");
   table_location_ = gl.GetUniformLocation(program_, "triangle_table");
+  back_push_location_ = gl.GetUniformLocation(program_, "back_push");
+  ortho_depth_location_ = gl.GetUniformLocation(program_, "ortho_depth_per_metre");
+  yielding_location_ = gl.GetUniformLocation(program_, "yielding_roles");
   // The triangle grids' sub-item table, as a buffer texture (one entry even when empty: a
   // zero-sized buffer texture is not allowed).
   std::vector<uint32_t> table = geometry.table;
@@ -188,7 +194,7 @@ ItemBufferRenderer::~ItemBufferRenderer() {
 
 void ItemBufferRenderer::render(const std::vector<View>& views, int width, int height,
                                 uint32_t group_mask, uint32_t resolve_roles,
-                                std::vector<uint32_t>& ids) {
+                                uint32_t yielding_roles, std::vector<uint32_t>& ids) {
   const Api& gl = context_.api();
   target_.bind(width, height);
   gl.Disable(GL_SCISSOR_TEST);
@@ -206,6 +212,8 @@ void ItemBufferRenderer::render(const std::vector<View>& views, int width, int h
   gl.CullFace(GL_BACK);
   gl.UseProgram(program_);
   gl.Uniform1ui(resolve_location_, resolve_roles);
+  gl.Uniform1f(back_push_location_, float(back_face_push_));
+  gl.Uniform1ui(yielding_location_, yielding_roles);
   gl.ActiveTexture(GL_TEXTURE0);
   gl.BindTexture(GL_TEXTURE_BUFFER, table_texture_);
   gl.Uniform1i(table_location_, 0);
@@ -218,6 +226,7 @@ void ItemBufferRenderer::render(const std::vector<View>& views, int width, int h
     const glm::dmat4 clip = view.view_projection * to_origin;
     const glm::mat4 vp(clip);
     gl.UniformMatrix4fv(view_projection_location_, 1, GL_FALSE, &vp[0][0]);
+    gl.Uniform1f(ortho_depth_location_, float(view.ortho_depth_per_metre));
     // Clip-space half-spaces 0 <= z <= w, -w <= x, y <= w as planes in origin-relative space.
     glm::dvec4 planes[6];
     const glm::dmat4 t = glm::transpose(clip);

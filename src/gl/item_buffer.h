@@ -31,11 +31,17 @@ struct ItemGeometry {
   std::vector<uint8_t> flags;       // per triangle: role (0..15) | 16 for a triangle grid
   std::vector<uint32_t> table;      // sub-items of triangle grids
   uint32_t cull_groups = 0;
+  // How far (metres) a back face is pushed away from the eye, so that of two coincident faces
+  // the one whose front faces the eye is seen. More than the float rounding of the vertices,
+  // much less than any gap between real surfaces.
+  double back_face_push = 0;
 };
 
 struct View {
   int x = 0, y = 0, width = 0, height = 0;  // viewport in the framebuffer
   glm::dmat4 view_projection{1.0};           // world -> clip, reversed-Z depth in [0, 1]
+  // A parallel view's depth change per metre, 1 / (far - near); 0 for a perspective view.
+  double ortho_depth_per_metre = 0;
 };
 
 class ItemBufferRenderer {
@@ -46,9 +52,10 @@ class ItemBufferRenderer {
   ItemBufferRenderer& operator=(const ItemBufferRenderer&) = delete;
 
   // Clears a width x height framebuffer, draws the groups in `group_mask` into each view and
-  // reads the IDs back row by row from the bottom (GL order) into `ids`.
+  // reads the IDs back row by row from the bottom (GL order) into `ids`. Where a front face of a
+  // role in `yielding_roles` lies on a front face of another role, the other one is seen.
   void render(const std::vector<View>& views, int width, int height, uint32_t group_mask,
-              uint32_t resolve_roles, std::vector<uint32_t>& ids);
+              uint32_t resolve_roles, uint32_t yielding_roles, std::vector<uint32_t>& ids);
 
   size_t triangleCount() const { return triangle_count_; }
   Context& context() { return context_; }
@@ -58,6 +65,7 @@ class ItemBufferRenderer {
   glm::dvec3 origin_;
   unsigned program_ = 0, vao_ = 0, vbo_ = 0, table_buffer_ = 0, table_texture_ = 0;
   int view_projection_location_ = -1, resolve_location_ = -1, table_location_ = -1;
+  int back_push_location_ = -1, ortho_depth_location_ = -1, yielding_location_ = -1;
   Framebuffer target_;
   struct Range {
     uint8_t group;
@@ -76,6 +84,7 @@ class ItemBufferRenderer {
   std::vector<GLint> draw_first_;
   std::vector<GLsizei> draw_count_;
   uint32_t cull_groups_ = 0;
+  double back_face_push_ = 0;
   size_t triangle_count_ = 0;
 };
 

@@ -1,5 +1,6 @@
 #include "radiosity/hemicube.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
@@ -88,6 +89,59 @@ int HemicubeLayout::cellOf(const glm::dvec3& d) const {
   const int col = std::clamp(int(std::floor((u + 1) * 0.5 * n_)), 0, n_ - 1);
   const int row = std::clamp(int(std::floor((v - face.v0) * 0.5 * n_)), 0, face.rows - 1);
   return (face.row0 + row) * n_ + col;
+}
+
+void HemicubeLayout::cellsInside(const glm::dvec3* local, int count, double margin,
+                                 std::vector<uint32_t>& cells) const {
+  const double step = 2.0 / n_;
+  const double m = margin * step;
+  for (const Face& face : faces_) {
+    // The polygon in the face camera's coordinates, clipped to what lies in front of the face
+    // (a polygon above the horizon may still pass behind a side face's eye plane).
+    glm::dvec3 in[4], clipped[5];
+    int n = 0;
+    for (int k = 0; k < count; ++k) {
+      in[k] = {glm::dot(local[k], face.right), glm::dot(local[k], face.up),
+               glm::dot(local[k], face.forward)};
+    }
+    const double z_min = 1e-9;
+    for (int k = 0; k < count; ++k) {
+      const glm::dvec3 &a = in[k], &b = in[(k + 1) % count];
+      if (a.z >= z_min) clipped[n++] = a;
+      if ((a.z >= z_min) != (b.z >= z_min)) {
+        const double t = (z_min - a.z) / (b.z - a.z);
+        clipped[n++] = a + t * (b - a);
+      }
+    }
+    if (n < 3) continue;
+    glm::dvec2 uv[5];
+    double v_lo = 1e300, v_hi = -1e300;
+    for (int k = 0; k < n; ++k) {
+      uv[k] = {clipped[k].x / clipped[k].z, clipped[k].y / clipped[k].z};
+      v_lo = std::min(v_lo, uv[k].y);
+      v_hi = std::max(v_hi, uv[k].y);
+    }
+    const int row_lo = std::max(0, int(std::ceil((v_lo + m - face.v0) / step - 0.5)));
+    const int row_hi = std::min(face.rows - 1, int(std::floor((v_hi - m - face.v0) / step - 0.5)));
+    for (int row = row_lo; row <= row_hi; ++row) {
+      const double v = face.v0 + (row + 0.5) * step;
+      // A convex polygon meets the line at height v in one interval.
+      double u_lo = 1e300, u_hi = -1e300;
+      for (int k = 0; k < n; ++k) {
+        const glm::dvec2 &a = uv[k], &b = uv[(k + 1) % n];
+        if ((a.y - v) * (b.y - v) > 0 || a.y == b.y) continue;
+        const double u = a.x + (v - a.y) / (b.y - a.y) * (b.x - a.x);
+        u_lo = std::min(u_lo, u);
+        u_hi = std::max(u_hi, u);
+      }
+      if (u_lo > u_hi) continue;
+      const int col_lo = std::max(0, int(std::ceil((u_lo + m + 1) / step - 0.5)));
+      const int col_hi = std::min(n_ - 1, int(std::floor((u_hi - m + 1) / step - 0.5)));
+      for (int col = col_lo; col <= col_hi; ++col) {
+        cells.push_back(uint32_t((face.row0 + row) * n_ + col));
+      }
+    }
+  }
 }
 
 std::vector<gl::View> HemicubeLayout::views(const glm::dvec3& eye, const Frame& frame,

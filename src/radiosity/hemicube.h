@@ -34,6 +34,13 @@ class HemicubeLayout {
   // reverse of the outward cell at (-x, y, z): the window's "reversed" hemicube.
   size_t mirroredCell(size_t cell) const { return mirror_[cell]; }
 
+  // The cells whose centre directions pass through the convex planar polygon `local` (corners in
+  // the hemicube's local frame, relative to its eye, all above the horizon), at least `margin`
+  // cells inside its outline: what the polygon covers in the item buffer, without the cells a
+  // rasteriser's edge rule could give either way. Appended to `cells`.
+  void cellsInside(const glm::dvec3* local, int count, double margin,
+                   std::vector<uint32_t>& cells) const;
+
   // The five views of a hemicube at `eye` with local axes `frame`.
   std::vector<gl::View> views(const glm::dvec3& eye, const Frame& frame, double near) const;
 

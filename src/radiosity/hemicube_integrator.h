@@ -3,9 +3,10 @@
 // an element that covers fewer cells than a threshold is not credited with its few cells (which
 // over- or under-count it by whole cells: mottling) but with the analytic point-to-element form
 // factor along a ray through its centre, when the item buffer shows nothing nearer than the
-// element in that direction. The rays' total over those elements is scaled to the total of their
-// cells, so a hemicube still hands out exactly what it covers (energy is conserved) while the
-// share of each small element follows the smooth analytic value.
+// element in that direction. Shooting, the rays' total over a patch's small elements is scaled to
+// the total of their cells, so a hemicube still hands out exactly what it covers, where it covers
+// it (energy is conserved), while the share of each small element follows the smooth analytic
+// value.
 #include <cstdint>
 #include <vector>
 
@@ -14,17 +15,19 @@
 #include "core/math.h"
 #include "radiosity/hemicube.h"
 #include "radiosity/item_scene.h"
+#include "scene/mesh.h"
 
 namespace dayflux {
 
 struct HybridOptions {
   bool enabled = true;
   int threshold_cells = 128;
-  // For a measurement (a sensor), large elements too are credited analytically when they are in
-  // full view: rays to their centre and to points near each corner all reach them. Their cells
-  // then only give the mean of the weights over the element, and the edge cells' in-or-out
-  // quantisation (up to a percent or two) disappears; small elements keep their rays' values
-  // unscaled. Off for shooting, where the cells' exact total (energy conservation) matters more.
+  // For a measurement (a sensor): an element in full view (every cell inside its outline shows
+  // it) is credited with its exact form factor, its cells giving only the mean of the weights
+  // over it, so the edge cells' in-or-out quantisation (up to a percent or two) disappears;
+  // anything in front of part of it sends it to its cells; an element too small for any cell
+  // takes its centre ray's value unscaled. Off for shooting, where the cells' exact total
+  // (energy conservation) matters more.
   bool exact_unoccluded = false;
 };
 
@@ -59,6 +62,26 @@ class HemicubeIntegrator {
   size_t lastRayCount() const { return last_ray_count_; }
 
  private:
+  struct CentreRay {
+    bool in_view = false;  // centre above the horizon, element facing the eye
+    bool small = false;    // expected to cover fewer cells than the threshold
+    glm::dvec3 dir{0};
+    double distance = 0, ff = 0;
+    int cell = -1;
+  };
+  void accumulateCells(const std::vector<uint32_t>& ids, const std::vector<glm::dvec3>* weights,
+                       glm::dvec3& empty_sum);
+  void measure(const std::vector<uint32_t>& ids, const glm::dvec3& eye, const Frame& frame,
+               RoleMask accept_roles, const std::vector<glm::dvec3>* weights);
+  void shoot(const std::vector<uint32_t>& ids, const glm::dvec3& eye, const Frame& frame,
+             RoleMask accept_roles, const std::vector<glm::dvec3>* weights);
+  void cellsOnly(uint32_t j);
+  CentreRay centreRay(uint32_t j, const glm::dvec3& eye, const Frame& frame) const;
+  bool facing(uint32_t j, const glm::dvec3& eye) const;
+  bool patchFacing(const Patch& patch, const glm::dvec3& eye) const;
+  bool accepts(RoleMask roles, uint32_t j) const {
+    return (roles >> uint32_t(mesh_.elements[j].role)) & 1u;
+  }
   bool rayReaches(const std::vector<uint32_t>& ids, const glm::dvec3& eye, const glm::dvec3& dir,
                   double distance, uint32_t element, int cell) const;
   // The exact form factor from the eye to element j if the element is wholly in view, else a
@@ -77,6 +100,10 @@ class HemicubeIntegrator {
   std::vector<HemicubeShare> shares_;
   std::vector<HemicubeShare> fallback_;
   std::vector<HemicubeShare> ray_shares_;
+  std::vector<HemicubeShare> pooled_rays_;
+  std::vector<uint32_t> pooled_cell_elements_;
+  std::vector<uint32_t> small_;
+  mutable std::vector<uint32_t> footprint_;
   size_t last_ray_count_ = 0;
 };
 

@@ -14,6 +14,11 @@ uint32_t ItemScene::groupMask(DrawSet draw) {
   return roles | (roles << 4);
 }
 
+RoleMask ItemScene::yielding(DrawSet draw) {
+  const RoleMask preferred = draw.preferred ? draw.preferred : draw.elements;
+  return (draw.elements | draw.proxies) & ~preferred;
+}
+
 Role ItemScene::roleOf(uint32_t id) const {
   if (isElement(id)) return mesh_.elements[id - 1].role;
   return mesh_.elements[mesh_.patches[patchOf(id)].first_element].role;
@@ -64,13 +69,16 @@ ItemScene::ItemScene(gl::Context& context, const Scene&, const Mesh& mesh)
   // 6e-8 of the half-extent, and the offset stays well above it.
   eye_offset_ = std::max(1e-5, 4e-7 * extent_);
   near_ = std::max(1e-4, 1e-6 * extent_);
+  // Float vertices relative to the middle are within ~3e-8 of the extent; the push is ten times
+  // that at least and a tenth of a millimetre at the least, far below any real gap.
+  g.back_face_push = std::max(1e-4, 4e-6 * extent_);
   renderer_ = std::make_unique<gl::ItemBufferRenderer>(context, g);
 }
 
 void ItemScene::renderHemicube(const HemicubeLayout& layout, const glm::dvec3& eye,
                                const Frame& frame, DrawSet draw, std::vector<uint32_t>& ids) {
   renderer_->render(layout.views(eye, frame, near_), layout.width(), layout.height(),
-                    groupMask(draw), draw.elements, ids);
+                    groupMask(draw), draw.elements, yielding(draw), ids);
 }
 
 void ItemScene::renderParallel(const glm::dvec3& origin, const glm::dvec3& right,
@@ -82,7 +90,8 @@ void ItemScene::renderParallel(const glm::dvec3& origin, const glm::dvec3& right
   v.height = height;
   v.view_projection = gl::reversedOrtho(u0, u1, v0, v1, 0.0, depth) *
                       gl::cameraMatrix(origin, right, up, forward);
-  renderer_->render({v}, width, height, groupMask(draw), draw.elements, ids);
+  v.ortho_depth_per_metre = 1.0 / depth;
+  renderer_->render({v}, width, height, groupMask(draw), draw.elements, yielding(draw), ids);
 }
 
 }  // namespace dayflux

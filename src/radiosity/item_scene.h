@@ -20,10 +20,12 @@ inline constexpr RoleMask roleBit(Role r) { return 1u << uint32_t(r); }
 inline constexpr RoleMask kAllRoles = 0xF;
 
 // What a pass draws: roles resolved to elements, and roles drawn only as occluders (their cells
-// keep the patch ID).
+// keep the patch ID). Where two surfaces lie in one plane facing the same way, a role in
+// `preferred` is seen rather than one that is not (by default the elements beat the proxies).
 struct DrawSet {
   RoleMask elements = kAllRoles;
   RoleMask proxies = 0;
+  RoleMask preferred = 0;  // 0: the elements
 };
 
 // Plane of any item (element or patch): enough for the hybrid step's depth tests.
@@ -66,6 +68,7 @@ class ItemScene {
 
  private:
   static uint32_t groupMask(DrawSet draw);
+  static RoleMask yielding(DrawSet draw);
   const Mesh& mesh_;
   size_t element_count_, patch_count_;
   std::unique_ptr<gl::ItemBufferRenderer> renderer_;

@@ -42,9 +42,30 @@ struct SensorReading {
   bool outdoors = false;
 };
 
+// What a sensor's hemicube draws: every surface as elements; where an exterior surface lies on a
+// room's surface facing the same way, the room's is the one seen.
+DrawSet sensorDrawSet();
+// The roles whose elements a sensor's reading takes light from: indoors, the outside reaches it
+// only through transition surfaces (an exterior surface seen directly is seen through a crack).
+RoleMask sensorSources(bool outdoors);
+// The hybrid options of a measurement: with `exact_in_view` (the default), elements in full view
+// are credited with their exact form factors; without it the reading is the hemicube's cells and
+// the hybrid step's rays alone (for validating the hemicube itself).
+HybridOptions measuringOptions(HybridOptions hybrid, bool exact_in_view);
+
+// Where a sensor stands, from its hemicube's item buffer.
+struct SensorSurroundings {
+  double back = 0;      // share of the view (by form factor) that is the back of a surface
+  double enclosed = 0;  // share that is inside a room (anything but exterior and empty cells)
+  bool insideGeometry() const { return back > 0.5; }
+  bool outdoors() const { return enclosed < 0.5; }
+};
+SensorSurroundings surroundingsOf(const ItemScene& scene, const HemicubeLayout& layout,
+                                  const std::vector<uint32_t>& ids, const glm::dvec3& position);
+
 class SensorMeter {
  public:
-  SensorMeter(ItemScene& scene, int resolution, HybridOptions hybrid);
+  SensorMeter(ItemScene& scene, int resolution, HybridOptions hybrid, bool exact_in_view = true);
 
   // `exitance`: per element, lm/m2 leaving its front side (Lambertian).
   SensorReading measure(const Sensor& sensor, const std::vector<glm::dvec3>& exitance,

@@ -29,8 +29,9 @@ void checkDraws(gl::ItemBufferRenderer& renderer) {
   view.width = view.height = 16;
   view.view_projection = gl::reversedOrtho(-1, 1, -1, 1, 0, 10) *
                          gl::cameraMatrix({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, -1});
+  view.ortho_depth_per_metre = 1.0 / 10;
   std::vector<uint32_t> ids;
-  renderer.render({view}, 16, 16, 1u, 0u, ids);
+  renderer.render({view}, 16, 16, 1u, 0u, 0u, ids);
   REQUIRE(ids.size() == 256);
   int wrong = 0;
   for (int y = 0; y < 16; ++y) {
