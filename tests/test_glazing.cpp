@@ -88,7 +88,7 @@ TEST_CASE("glazing: internal transmittance matches Radiance's tn") {
     }
   }
   CHECK(internalTransmittance(0.0, 1.52) == 0.0);
-  CHECK(internalTransmittance(0.6, 1.0) == doctest::Approx(0.6));
+  CHECK(internalTransmittance(0.6, 1.0) == doctest::Approx(0.6).scale(0));
   // A clear pane: tau 1 to rounding, never a rounding step above.
   for (double n : {1.0, 1.33, 1.52, 2.0, 3.0}) {
     CAPTURE(n);
@@ -122,9 +122,9 @@ TEST_CASE("glazing: single-interface reflectances, table 7.2") {
   CHECK(std::abs(normal.s - 0.042580) < 5e-7);
   CHECK(std::abs(normal.p - 0.042580) < 5e-7);
   const FresnelReflectance grazing = fresnelReflectance(0.0, 1.52);
-  CHECK(grazing.s == doctest::Approx(1.0));
-  CHECK(grazing.p == doctest::Approx(1.0));
-  CHECK(schlickReflectance(0.0, 1.52) == doctest::Approx(1.0));
+  CHECK(grazing.s == doctest::Approx(1.0).scale(0));
+  CHECK(grazing.p == doctest::Approx(1.0).scale(0));
+  CHECK(schlickReflectance(0.0, 1.52) == doctest::Approx(1.0).scale(0));
   // Brewster's angle, atan(n): r_p vanishes.
   CHECK(fresnelReflectance(std::cos(std::atan(1.52)), 1.52).p < 1e-15);
 }
@@ -172,7 +172,7 @@ TEST_CASE("glazing: hemispherical transmittance") {
   CHECK(std::abs(diffuseTransmittance(glass(maxNormalTransmittance(1.52))) - 0.8464) < 0.0005);
   // A pane without interfaces or absorption passes everything: integral of 2 sin cos is 1.
   CHECK(diffuseTransmittance(glass(1.0, FresnelModel::Exact, 1.0)) ==
-        doctest::Approx(1.0).epsilon(1e-9));
+        doctest::Approx(1.0).epsilon(1e-9).scale(0));
   CHECK(diffuseTransmittance(glass(0.0)) == 0.0);
 }
 
@@ -268,38 +268,38 @@ TEST_CASE("glazing: tint from a base colour") {
   SUBCASE("grey is neutral at any level") {
     for (double v : {0.05, 0.5, 1.0, 3.0}) {
       const glm::dvec3 t = tintFrom(glm::dvec3(v), 0.88);
-      CHECK(t.x == doctest::Approx(1.0));
-      CHECK(t.y == doctest::Approx(1.0));
-      CHECK(t.z == doctest::Approx(1.0));
+      CHECK(t.x == doctest::Approx(1.0).scale(0));
+      CHECK(t.y == doctest::Approx(1.0).scale(0));
+      CHECK(t.z == doctest::Approx(1.0).scale(0));
     }
   }
   SUBCASE("a mild tint keeps photopic value 1 and the colour's ratios") {
     const glm::dvec3 base{0.7, 0.9, 0.8};
     const glm::dvec3 t = tintFrom(base, 0.88);
-    CHECK(photopic(t) == doctest::Approx(1.0));
-    CHECK(t.x / t.y == doctest::Approx(0.7 / 0.9));
-    CHECK(t.z / t.y == doctest::Approx(0.8 / 0.9));
-    CHECK(t.y == doctest::Approx(0.9 / (0.2126 * 0.7 + 0.7152 * 0.9 + 0.0722 * 0.8)));
+    CHECK(photopic(t) == doctest::Approx(1.0).scale(0));
+    CHECK(t.x / t.y == doctest::Approx(0.7 / 0.9).scale(0));
+    CHECK(t.z / t.y == doctest::Approx(0.8 / 0.9).scale(0));
+    CHECK(t.y == doctest::Approx(0.9 / (0.2126 * 0.7 + 0.7152 * 0.9 + 0.0722 * 0.8)).scale(0));
   }
   SUBCASE("a saturated colour is limited so no channel passes more than all") {
     const glm::dvec3 blue = tintFrom({0.1, 0.2, 1.0}, 0.88);
-    CHECK(0.88 * blue.z == doctest::Approx(1.0));
-    CHECK(blue.x / blue.z == doctest::Approx(0.1));
-    CHECK(blue.y / blue.z == doctest::Approx(0.2));
+    CHECK(0.88 * blue.z == doctest::Approx(1.0).scale(0));
+    CHECK(blue.x / blue.z == doctest::Approx(0.1).scale(0));
+    CHECK(blue.y / blue.z == doctest::Approx(0.2).scale(0));
     CHECK(photopic(blue) < 1.0);
     const glm::dvec3 red = tintFrom({1.0, 0.0, 0.0}, 0.88);
-    CHECK(red.x == doctest::Approx(1.0 / 0.88));
+    CHECK(red.x == doctest::Approx(1.0 / 0.88).scale(0));
     CHECK(red.y == 0.0);
     CHECK(red.z == 0.0);
     // The same colour with a low transmission factor needs no limiting.
     const glm::dvec3 dim = tintFrom({0.1, 0.2, 1.0}, 0.1);
-    CHECK(photopic(dim) == doctest::Approx(1.0));
+    CHECK(photopic(dim) == doctest::Approx(1.0).scale(0));
   }
   SUBCASE("black or negative colours give no tint") {
     CHECK(tintFrom({0, 0, 0}, 0.88) == glm::dvec3(1.0));
     CHECK(tintFrom({-1, -2, -0.5}, 0.88) == glm::dvec3(1.0));
     const glm::dvec3 t = tintFrom({-0.5, 1.0, 1.0}, 0.5);
     CHECK(t.x == 0.0);
-    CHECK(photopic(t) == doctest::Approx(1.0));
+    CHECK(photopic(t) == doctest::Approx(1.0).scale(0));
   }
 }

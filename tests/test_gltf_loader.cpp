@@ -341,8 +341,8 @@ TEST_CASE("gltf: roles from node, then mesh, then material, else by glazing") {
   CHECK(f.role == Role::Window);
   const Material& fm = s.materials[size_t(f.material)];
   CHECK(fm.glazed);
-  CHECK(fm.glazing.normal_transmittance == doctest::Approx(Glazing{}.normal_transmittance));
-  CHECK(fm.glazing.ior == doctest::Approx(Glazing{}.ior));
+  CHECK(fm.glazing.normal_transmittance == doctest::Approx(Glazing{}.normal_transmittance).scale(0));
+  CHECK(fm.glazing.ior == doctest::Approx(Glazing{}.ior).scale(0));
   CHECK_MESSAGE(countWarnings(s, "role window but material 'WinMat'") == 1, allWarnings(s));
   CHECK(surfaceNamed(s, "node 'B'").material != f.material);  // the opening keeps the original
 }
@@ -371,8 +371,8 @@ TEST_CASE("gltf: glazing, ior, emissive strength and doubleSided") {
   CHECK(glass.name == "Tinted");
   CHECK(glass.glazed);
   CHECK(glass.double_sided);
-  CHECK(glass.glazing.normal_transmittance == doctest::Approx(0.7));
-  CHECK(glass.glazing.ior == doctest::Approx(1.52));
+  CHECK(glass.glazing.normal_transmittance == doctest::Approx(0.7).scale(0));
+  CHECK(glass.glazing.ior == doctest::Approx(1.52).scale(0));
   checkNear(glass.glazing.tint, tintFrom({0.6, 0.8, 0.7}, 0.7));
   CHECK(surfaceNamed(s, "primitive 0").role == Role::Window);
 
@@ -384,8 +384,8 @@ TEST_CASE("gltf: glazing, ior, emissive strength and doubleSided") {
 
   // transmissionFactor 1 is more than a pane of ior 1.5 transmits: lowered, with a warning.
   const Material& clear = s.materials[size_t(surfaceNamed(s, "primitive 2").material)];
-  CHECK(clear.glazing.ior == doctest::Approx(1.5));
-  CHECK(clear.glazing.normal_transmittance == doctest::Approx(maxNormalTransmittance(1.5)));
+  CHECK(clear.glazing.ior == doctest::Approx(1.5).scale(0));
+  CHECK(clear.glazing.normal_transmittance == doctest::Approx(maxNormalTransmittance(1.5)).scale(0));
   CHECK_MESSAGE(
       countWarnings(s, "materials[2].extensions.KHR_materials_transmission.transmissionFactor 1") ==
           1,
@@ -517,10 +517,10 @@ TEST_CASE("gltf: perspective cameras on nodes; orthographic ones skipped") {
   checkNear(c.position, {1, 2, 3});
   checkNear(c.direction, {-1, 0, 0});  // -Z turned 90 degrees about +Y
   checkNear(c.up, {0, 1, 0});
-  CHECK(c.yfov_degrees == doctest::Approx(0.5 * 180 / 3.14159265358979323846));
-  CHECK(c.aspect == doctest::Approx(1.5));
+  CHECK(c.yfov_degrees == doctest::Approx(0.5 * 180 / 3.14159265358979323846).scale(0));
+  CHECK(c.aspect == doctest::Approx(1.5).scale(0));
   CHECK(s.cameras[1].name == "cameras[2]");
-  CHECK(s.cameras[1].aspect == doctest::Approx(2));
+  CHECK(s.cameras[1].aspect == doctest::Approx(2).scale(0));
   CHECK_MESSAGE(countWarnings(s, "orthographic camera cameras[1] skipped") == 1, allWarnings(s));
 }
 

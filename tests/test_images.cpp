@@ -312,8 +312,8 @@ TEST_CASE("images: log scale covers the data and clamps zeros to the bottom") {
   FalseColourLayout l;
   const RgbaImage img = falseColour(data, o, &l);
   CHECK(l.log);
-  CHECK(l.min == doctest::Approx(0.1));
-  CHECK(l.max == doctest::Approx(1e5));
+  CHECK(l.min == doctest::Approx(0.1).scale(0));
+  CHECK(l.max == doctest::Approx(1e5).scale(0));
   CHECK(l.ticks == std::vector<double>{0.1, 1, 10, 100, 1000, 10000, 100000});
   const int tolerance = barStep(img, l) + 1;
   for (int y = 0; y < 2; ++y)

@@ -57,7 +57,7 @@ void report(const char* what, const mc::Estimate& e, double expected) {
 TEST_CASE("mc tracer: the pane's angular transmittance reproduces the VALIDATION 7.2 table") {
   // n = 1.52, Tn = 0.88: the internal transmittance and the "T pane exact" column.
   const mc::Pane pane(0.88, 1.52);
-  CHECK(pane.internalTransmittanceAtNormal() == doctest::Approx(0.958415).epsilon(1e-6));
+  CHECK(pane.internalTransmittanceAtNormal() == doctest::Approx(0.958415).epsilon(1e-6).scale(0));
   struct Row {
     double deg, t;
   };
@@ -73,7 +73,7 @@ TEST_CASE("mc tracer: the pane's angular transmittance reproduces the VALIDATION
   // The non-absorbing limit: T(0) = 2n / (n^2 + 1) = 0.918318, and 0.6148 at 75 degrees.
   const double clear = 2 * 1.52 / (1.52 * 1.52 + 1);
   const mc::Pane clear_pane(clear, 1.52);
-  CHECK(clear_pane.internalTransmittanceAtNormal() == doctest::Approx(1).epsilon(1e-9));
+  CHECK(clear_pane.internalTransmittanceAtNormal() == doctest::Approx(1).epsilon(1e-9).scale(0));
   CHECK(std::fabs(clear_pane(std::cos(75 * mc::kPi / 180)) - 0.6148) <= 0.6e-4);
 }
 

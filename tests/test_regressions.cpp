@@ -107,9 +107,9 @@ TEST_CASE("regression: a PNG IDAT length past the end is refused before stb rese
   const Scene s = loadGltf(file);
   REQUIRE(s.surfaces.size() == 1);
   const Material& m = s.materials[size_t(s.surfaces[0].material)];
-  CHECK(m.reflectance.x == doctest::Approx(0.5));
-  CHECK(m.reflectance.y == doctest::Approx(0.5));
-  CHECK(m.reflectance.z == doctest::Approx(0.5));
+  CHECK(m.reflectance.x == doctest::Approx(0.5).scale(0));
+  CHECK(m.reflectance.y == doctest::Approx(0.5).scale(0));
+  CHECK(m.reflectance.z == doctest::Approx(0.5).scale(0));
   int warned = 0;
   for (const std::string& w : s.warnings) {
     CHECK(w.find('\n') == std::string::npos);
@@ -141,7 +141,7 @@ TEST_CASE("regression: a --view direction whose length overflows is the unit vec
   const glm::dvec3 d = parsed.solve.views[0].direction;
   CHECK(d.x == doctest::Approx(0).epsilon(1e-12));
   CHECK(d.y == doctest::Approx(0).epsilon(1e-12));
-  CHECK(d.z == doctest::Approx(1).epsilon(1e-12));
+  CHECK(d.z == doctest::Approx(1).epsilon(1e-12).scale(0));
 }
 
 TEST_CASE("regression: a .pts direction whose length overflows is the unit vector it means") {
@@ -149,5 +149,5 @@ TEST_CASE("regression: a .pts direction whose length overflows is the unit vecto
   REQUIRE(sensors.size() == 1);
   CHECK(sensors[0].direction.x == doctest::Approx(0).epsilon(1e-12));
   CHECK(sensors[0].direction.y == doctest::Approx(0).epsilon(1e-12));
-  CHECK(sensors[0].direction.z == doctest::Approx(1).epsilon(1e-12));
+  CHECK(sensors[0].direction.z == doctest::Approx(1).epsilon(1e-12).scale(0));
 }

@@ -149,16 +149,16 @@ const std::vector<std::string> kAllNames = [] {
 }  // namespace
 
 TEST_CASE("CIE general sky: colour-science vectors (VALIDATION 2.1)") {
-  CHECK(cieGradation(cieSkyParameters(1), 1.0) == doctest::Approx(2.9863412).epsilon(1e-7));
+  CHECK(cieGradation(cieSkyParameters(1), 1.0) == doctest::Approx(2.9863412).epsilon(1e-7).scale(0));
   const CieSkyParameters indic{0, 0, 10, -3, 0.45};
-  CHECK(cieIndicatrix(indic, 30 * kDeg) == doctest::Approx(3.32646285329632).epsilon(1e-13));
+  CHECK(cieIndicatrix(indic, 30 * kDeg) == doctest::Approx(3.32646285329632).epsilon(1e-13).scale(0));
 
   // Element Z = 45 deg, A = 180 deg; sun Zs = 30 deg, As = 0.
   const Enu element = enuFromAltAz(45 * kDeg, 180 * kDeg);
   const auto t1 = makeSkyModel("cie:1", 60 * kDeg, 0);
   const auto t12 = makeSkyModel("cie:12", 60 * kDeg, 0);
-  CHECK(t1->relativeLuminance(element) == doctest::Approx(0.83258464279644).epsilon(1e-12));
-  CHECK(t12->relativeLuminance(element) == doctest::Approx(0.45445243068520).epsilon(1e-12));
+  CHECK(t1->relativeLuminance(element) == doctest::Approx(0.83258464279644).epsilon(1e-12).scale(0));
+  CHECK(t12->relativeLuminance(element) == doctest::Approx(0.45445243068520).epsilon(1e-12).scale(0));
 
   // Type 5 is uniform; type 1 at the horizon is 1 / phi(0).
   for (double sun_alt : {-10.0, 0.0, 20.0, 70.0, 90.0}) {
@@ -167,9 +167,9 @@ TEST_CASE("CIE general sky: colour-science vectors (VALIDATION 2.1)") {
     for (double alt : {0.0, 10.0, 45.0, 89.0, 90.0})
       for (double az : {0.0, 57.0, 180.0, 300.0}) {
         CHECK(t5->relativeLuminance(enuFromAltAz(alt * kDeg, az * kDeg)) ==
-              doctest::Approx(1.0).epsilon(1e-15));
+              doctest::Approx(1.0).epsilon(1e-15).scale(0));
       }
-    CHECK(t1s->relativeLuminance(enuFromAltAz(0, 2.0)) == doctest::Approx(0.334858).epsilon(2e-6));
+    CHECK(t1s->relativeLuminance(enuFromAltAz(0, 2.0)) == doctest::Approx(0.334858).epsilon(2e-6).scale(0));
   }
   CHECK(cieGradation(cieSkyParameters(1), 0.0) == 1.0);
   CHECK(cieGradation(cieSkyParameters(12), -0.3) == 1.0);
@@ -219,27 +219,27 @@ TEST_CASE("CIE general sky: Dv/Lz table for all 15 types (VALIDATION 2.1)") {
     }
   // The sun's azimuth does not change the integral.
   for (double az : {0.0, 37.0, 90.0, 271.0})
-    CHECK(dvOverLz("cie:13", 25, az) == doctest::Approx(dvOverLz("cie:13", 25, 180)).epsilon(1e-9));
+    CHECK(dvOverLz("cie:13", 25, az) == doctest::Approx(dvOverLz("cie:13", 25, 180)).epsilon(1e-9).scale(0));
 }
 
 TEST_CASE("horizontalIntegral: closed forms") {
-  CHECK(horizontalIntegral(*makeSkyModel("uniform", 0, 0)) == doctest::Approx(kPi).epsilon(1e-13));
+  CHECK(horizontalIntegral(*makeSkyModel("uniform", 0, 0)) == doctest::Approx(kPi).epsilon(1e-13).scale(0));
   // Moon & Spencer: E_h / Lz = 7 pi / 9 (VALIDATION 2.2).
   for (const char* name : {"cie-overcast", "iesna-overcast"}) {
     const auto m = makeSkyModel(name, 0.3, 1);
-    CHECK(m->relativeLuminance({0, 0, 1}) == doctest::Approx(1.0).epsilon(1e-15));
-    CHECK(horizontalIntegral(*m) == doctest::Approx(7 * kPi / 9).epsilon(1e-13));
-    CHECK(horizontalIntegral(*m) == doctest::Approx(2.443461).epsilon(3e-7));
+    CHECK(m->relativeLuminance({0, 0, 1}) == doctest::Approx(1.0).epsilon(1e-15).scale(0));
+    CHECK(horizontalIntegral(*m) == doctest::Approx(7 * kPi / 9).epsilon(1e-13).scale(0));
+    CHECK(horizontalIntegral(*m) == doctest::Approx(2.443461).epsilon(3e-7).scale(0));
   }
   // Azimuthally uniform CIE types against the E3 closed form; type 1 = 2.4496, type 5 = pi.
   for (int type : {1, 3, 5}) {
     const CieSkyParameters& p = cieSkyParameters(type);
     CAPTURE(type);
     CHECK(dvOverLz("cie:" + std::to_string(type), 33) ==
-          doctest::Approx(uniformCieDvLz(p.a, p.b)).epsilon(1e-9));
+          doctest::Approx(uniformCieDvLz(p.a, p.b)).epsilon(1e-9).scale(0));
   }
   CHECK(std::abs(dvOverLz("cie:1", 10) - 2.4496) <= 0.0001);  // exact 2.449541 (E3 form above)
-  CHECK(dvOverLz("cie:5", 10) == doctest::Approx(kPi).epsilon(1e-13));
+  CHECK(dvOverLz("cie:5", 10) == doctest::Approx(kPi).epsilon(1e-13).scale(0));
 }
 
 TEST_CASE("horizontalIntegral: circumsolar peaks against a much finer quadrature") {
@@ -252,7 +252,7 @@ TEST_CASE("horizontalIntegral: circumsolar peaks against a much finer quadrature
       CAPTURE(alt);
       const auto m = makeSkyModel(name, alt * kDeg, 200 * kDeg);
       const double ref = referenceHorizontal(*m, alt * kDeg, 200 * kDeg);
-      CHECK(horizontalIntegral(*m) == doctest::Approx(ref).epsilon(1e-8));
+      CHECK(horizontalIntegral(*m) == doctest::Approx(ref).epsilon(1e-8).scale(0));
     }
 }
 
@@ -261,13 +261,13 @@ TEST_CASE("Moon-Spencer and uniform: vertical illuminance (VALIDATION 2.2)") {
   const auto lum = [&](const Enu& d) { return ms->relativeLuminance(d); };
   for (double facing : {0.0, 90.0, 225.0}) {
     const double ev = verticalIlluminance(lum, facing * kDeg);
-    CHECK(ev == doctest::Approx(kPi / 6 + 4.0 / 9).epsilon(1e-12));
-    CHECK(ev == doctest::Approx(0.968043).epsilon(6e-7));
-    CHECK(ev / horizontalIntegral(*ms) == doctest::Approx(0.39618).epsilon(1.3e-5));
+    CHECK(ev == doctest::Approx(kPi / 6 + 4.0 / 9).epsilon(1e-12).scale(0));
+    CHECK(ev == doctest::Approx(0.968043).epsilon(6e-7).scale(0));
+    CHECK(ev / horizontalIntegral(*ms) == doctest::Approx(0.39618).epsilon(1.3e-5).scale(0));
   }
   const auto u = makeSkyModel("uniform", 0, 0);
   CHECK(verticalIlluminance([&](const Enu& d) { return u->relativeLuminance(d); }, 1.0) ==
-        doctest::Approx(kPi / 2).epsilon(1e-12));
+        doctest::Approx(kPi / 2).epsilon(1e-12).scale(0));
   // CIE type 1: E_v / Lz = 0.92883, E_v / E_h = 0.37918.
   const auto t1 = makeSkyModel("cie:1", 0.5, 0);
   const double ev1 = verticalIlluminance([&](const Enu& d) { return t1->relativeLuminance(d); }, 0);
@@ -292,7 +292,7 @@ TEST_CASE("CIE clear sky (Kittler, VALIDATION 2.3)") {
           (0.91 + 10 * std::exp(-3 * g) + 0.45 * std::cos(g) * std::cos(g)) * grad /
           ((0.91 + 10 * std::exp(-3 * zs) + 0.45 * std::cos(zs) * std::cos(zs)) *
            (1 - std::exp(-0.32)));
-      CHECK(clear->relativeLuminance(d) == doctest::Approx(expected).epsilon(1e-12));
+      CHECK(clear->relativeLuminance(d) == doctest::Approx(expected).epsilon(1e-12).scale(0));
       CHECK(iesna->relativeLuminance(d) == clear->relativeLuminance(d));
     }
   // Dv/Lz = 4.848 at 45 deg; E_h / (pi Lz) = 1.5434 by quadrature.
@@ -315,7 +315,7 @@ TEST_CASE("IESNA skies: K = pi / (Dv/Lz) tables (VALIDATION 2.4)") {
     CAPTURE(alt);
     CHECK(std::abs(kPi / dvOverLz("iesna-clear", alt) - k_clear[i]) <= 0.002);
     CHECK(std::abs(kPi / dvOverLz("iesna-partly-cloudy", alt) - k_partly[i]) <= 0.002);
-    CHECK(kPi / dvOverLz("iesna-overcast", alt) == doctest::Approx(9.0 / 7).epsilon(1e-12));
+    CHECK(kPi / dvOverLz("iesna-overcast", alt) == doctest::Approx(9.0 / 7).epsilon(1e-12).scale(0));
   }
   // The partly cloudy formula, written out here.
   const double sun_alt = 50 * kDeg, sun_az = 120 * kDeg;
@@ -328,7 +328,7 @@ TEST_CASE("IESNA skies: K = pi / (Dv/Lz) tables (VALIDATION 2.4)") {
       const double g = std::acos(std::clamp(glm::dot(d, sun), -1.0, 1.0));
       const double expected = (0.526 + 5 * std::exp(-1.5 * g)) * (1 - std::exp(-0.8 / d.z)) /
                               ((0.526 + 5 * std::exp(-1.5 * zs)) * (1 - std::exp(-0.8)));
-      CHECK(pc->relativeLuminance(d) == doctest::Approx(expected).epsilon(1e-12));
+      CHECK(pc->relativeLuminance(d) == doctest::Approx(expected).epsilon(1e-12).scale(0));
     }
 }
 
@@ -380,16 +380,16 @@ TEST_CASE("Sky: scaled to the diffuse horizontal illuminance") {
     CHECK(sky.diffuseHorizontal() == 10000);
     const double back =
         referenceHorizontal([&](const Enu& d) { return sky.luminance(d); }, sun_alt, sun_az);
-    CHECK(back == doctest::Approx(10000).epsilon(1e-5));
-    CHECK(sky.zenithLuminance() == doctest::Approx(10000 / dvOverLz(name, 28, 140)).epsilon(1e-12));
+    CHECK(back == doctest::Approx(10000).epsilon(1e-5).scale(0));
+    CHECK(sky.zenithLuminance() == doctest::Approx(10000 / dvOverLz(name, 28, 140)).epsilon(1e-12).scale(0));
     CHECK(sky.luminance({0, 0.8, -0.6}) == 0);
     CHECK(sky.luminance({0, 0, 1}) == sky.zenithLuminance());
     CHECK(sky.model().name() == name);
   }
   const Sky overcast(std::shared_ptr<const SkyModel>(makeSkyModel("cie-overcast", 0, 0)), 10000);
-  CHECK(overcast.zenithLuminance() == doctest::Approx(10000 / (7 * kPi / 9)).epsilon(1e-13));
+  CHECK(overcast.zenithLuminance() == doctest::Approx(10000 / (7 * kPi / 9)).epsilon(1e-13).scale(0));
   const Sky uniform(std::shared_ptr<const SkyModel>(makeSkyModel("uniform", 0, 0)), kPi);
-  CHECK(uniform.luminance(enuFromAltAz(0.3, 2)) == doctest::Approx(1.0).epsilon(1e-14));
+  CHECK(uniform.luminance(enuFromAltAz(0.3, 2)) == doctest::Approx(1.0).epsilon(1e-14).scale(0));
   CHECK_THROWS_AS(Sky(nullptr, 1000), dayflux::InternalError);
   CHECK_THROWS_AS(Sky(std::shared_ptr<const SkyModel>(makeSkyModel("uniform", 0, 0)), -1),
                   dayflux::InternalError);

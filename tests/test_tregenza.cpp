@@ -63,36 +63,36 @@ TEST_CASE("Tregenza: 145 patches cover the hemisphere exactly (VALIDATION 4.1)")
     for (int k = 0; k < r.count; ++k) {
       const SkyPatch& q = p[r.first - 1 + k];
       CHECK(deg(q.altitude_lo) == doctest::Approx(r.lo).epsilon(1e-12));
-      CHECK(deg(q.altitude_hi) == doctest::Approx(r.hi).epsilon(1e-12));
-      CHECK(deg(std::asin(q.centre.z)) == doctest::Approx(r.centre).epsilon(1e-9));
+      CHECK(deg(q.altitude_hi) == doctest::Approx(r.hi).epsilon(1e-12).scale(0));
+      CHECK(deg(std::asin(q.centre.z)) == doctest::Approx(r.centre).epsilon(1e-9).scale(0));
       CHECK(std::abs(q.solid_angle - r.omega) <= 5e-7);
       CHECK(std::abs(q.solid_angle_cos - r.omega_cos) <= 5e-7);
-      CHECK(glm::length(q.centre) == doctest::Approx(1.0).epsilon(1e-15));
+      CHECK(glm::length(q.centre) == doctest::Approx(1.0).epsilon(1e-15).scale(0));
       if (r.count > 1) {
         const double width = 360.0 / r.count;
         double az = centreAzimuthDeg(q);
         if (az < 0) az += 360;
         CHECK(az == doctest::Approx(k * width).epsilon(1e-12));
-        CHECK(deg(q.azimuth_hi - q.azimuth_lo) == doctest::Approx(width).epsilon(1e-12));
+        CHECK(deg(q.azimuth_hi - q.azimuth_lo) == doctest::Approx(width).epsilon(1e-12).scale(0));
       }
     }
   }
   // Patch 1 due north spanning -6..6 deg, patch 2 at 12 deg (east), 145 the zenith cap.
   CHECK(p[0].centre.x == doctest::Approx(0).epsilon(1e-15));
   CHECK(p[0].centre.y > 0.99);
-  CHECK(deg(p[0].azimuth_lo) == doctest::Approx(-6).epsilon(1e-12));
-  CHECK(deg(p[0].azimuth_hi) == doctest::Approx(6).epsilon(1e-12));
-  CHECK(centreAzimuthDeg(p[1]) == doctest::Approx(12).epsilon(1e-12));
+  CHECK(deg(p[0].azimuth_lo) == doctest::Approx(-6).epsilon(1e-12).scale(0));
+  CHECK(deg(p[0].azimuth_hi) == doctest::Approx(6).epsilon(1e-12).scale(0));
+  CHECK(centreAzimuthDeg(p[1]) == doctest::Approx(12).epsilon(1e-12).scale(0));
   CHECK(p[1].centre.x > 0);
-  CHECK(centreAzimuthDeg(p[7]) == doctest::Approx(84).epsilon(1e-12));
+  CHECK(centreAzimuthDeg(p[7]) == doctest::Approx(84).epsilon(1e-12).scale(0));
   CHECK(p[144].centre == Enu(0, 0, 1));
-  CHECK(deg(p[144].altitude_lo) == doctest::Approx(84).epsilon(1e-12));
+  CHECK(deg(p[144].altitude_lo) == doctest::Approx(84).epsilon(1e-12).scale(0));
   CHECK(p[144].altitude_hi == kPi / 2);
   CHECK(p[144].azimuth_lo == 0);
   CHECK(p[144].azimuth_hi == 2 * kPi);
-  CHECK(p[144].solid_angle == doctest::Approx(2 * kPi * (1 - std::cos(6 * kDeg))).epsilon(1e-13));
+  CHECK(p[144].solid_angle == doctest::Approx(2 * kPi * (1 - std::cos(6 * kDeg))).epsilon(1e-13).scale(0));
   CHECK(p[144].solid_angle_cos ==
-        doctest::Approx(kPi * std::cos(84 * kDeg) * std::cos(84 * kDeg)).epsilon(1e-13));
+        doctest::Approx(kPi * std::cos(84 * kDeg) * std::cos(84 * kDeg)).epsilon(1e-13).scale(0));
 
   // Centre-sampled sums (VALIDATION 4.1): sum omega sin(alt_centre) = 3.15880 and gendaylit's
   // sum (2 pi / 145) cos(zeta_centre) = 3.15716, both above pi.
@@ -129,13 +129,13 @@ TEST_CASE("Reinhart MF:n (VALIDATION 4.2)") {
     CHECK(std::abs(omega_cos - kPi) < 1e-12);
     CHECK(std::abs(deg(p[0].altitude_hi) - c.row_deg) <= 5e-7);
     CHECK(std::abs(90 - deg(p.back().altitude_lo) - c.cap_half_deg) <= 5e-7);
-    CHECK(p.back().solid_angle == doctest::Approx(c.cap_omega).epsilon(1e-6));
+    CHECK(p.back().solid_angle == doctest::Approx(c.cap_omega).epsilon(1e-6).scale(0));
     // Regular patches: (2 pi / (MF n_r)) (sin alt_hi - sin alt_lo).
     const SkyPatch& q = p[p.size() / 2];
     const double n = std::round(2 * kPi / (q.azimuth_hi - q.azimuth_lo));
     CHECK(q.solid_angle ==
           doctest::Approx(2 * kPi / n * (std::sin(q.altitude_hi) - std::sin(q.altitude_lo)))
-              .epsilon(1e-13));
+              .epsilon(1e-13).scale(0));
   }
   // MF:1 is the Tregenza set.
   const std::vector<SkyPatch> one = reinhartPatches(1);
@@ -147,11 +147,11 @@ TEST_CASE("Reinhart MF:n (VALIDATION 4.2)") {
   // MF:2 ordering: 60 patches in each of the two lowest rows, north first, going east.
   const std::vector<SkyPatch> two = reinhartPatches(2);
   CHECK(centreAzimuthDeg(two[0]) == doctest::Approx(0).epsilon(1e-12));
-  CHECK(centreAzimuthDeg(two[1]) == doctest::Approx(6).epsilon(1e-12));
+  CHECK(centreAzimuthDeg(two[1]) == doctest::Approx(6).epsilon(1e-12).scale(0));
   CHECK(two[59].altitude_lo == 0);
   CHECK(two[60].altitude_lo == two[59].altitude_hi);
   CHECK(centreAzimuthDeg(two[60]) == doctest::Approx(0).epsilon(1e-12));
-  CHECK(deg(std::asin(two[0].centre.z)) == doctest::Approx(6.206897 / 2).epsilon(1e-6));
+  CHECK(deg(std::asin(two[0].centre.z)) == doctest::Approx(6.206897 / 2).epsilon(1e-6).scale(0));
   CHECK_THROWS_AS(reinhartPatches(0), dayflux::InternalError);
 }
 
@@ -217,8 +217,8 @@ TEST_CASE("integratePatches: uniform and overcast skies") {
     REQUIRE(u.size() == p.size());
     double h = 0, n = 0;
     for (size_t i = 0; i < p.size(); ++i) {
-      CHECK(u[i].integral == doctest::Approx(p[i].solid_angle).epsilon(1e-12));
-      CHECK(u[i].horizontal == doctest::Approx(p[i].solid_angle_cos).epsilon(1e-12));
+      CHECK(u[i].integral == doctest::Approx(p[i].solid_angle).epsilon(1e-12).scale(0));
+      CHECK(u[i].horizontal == doctest::Approx(p[i].solid_angle_cos).epsilon(1e-12).scale(0));
       h += u[i].horizontal;
       n += u[i].integral;
     }
@@ -230,8 +230,8 @@ TEST_CASE("integratePatches: uniform and overcast skies") {
   const std::vector<PatchLuminance> o = integratePatches(overcast, tregenzaPatches());
   double h = 0;
   for (const PatchLuminance& q : o) h += q.horizontal;
-  CHECK(h == doctest::Approx(7 * kPi / 9 * overcast.zenithLuminance()).epsilon(1e-4));
-  CHECK(h == doctest::Approx(12345).epsilon(1e-4));
+  CHECK(h == doctest::Approx(7 * kPi / 9 * overcast.zenithLuminance()).epsilon(1e-4).scale(0));
+  CHECK(h == doctest::Approx(12345).epsilon(1e-4).scale(0));
   // A clear sky, patch-integrated, recovers its diffuse horizontal illuminance (to the
   // quadrature of the circumsolar patch), closer with more samples.
   const Sky clear(model("cie:12", 40 * kDeg, 135 * kDeg), 20000);
@@ -239,8 +239,8 @@ TEST_CASE("integratePatches: uniform and overcast skies") {
   for (const PatchLuminance& q : integratePatches(clear, tregenzaPatches(), 8)) h8 += q.horizontal;
   for (const PatchLuminance& q : integratePatches(clear, tregenzaPatches(), 32))
     h32 += q.horizontal;
-  CHECK(h8 == doctest::Approx(20000).epsilon(2e-3));
-  CHECK(h32 == doctest::Approx(20000).epsilon(2e-4));
+  CHECK(h8 == doctest::Approx(20000).epsilon(2e-3).scale(0));
+  CHECK(h32 == doctest::Approx(20000).epsilon(2e-4).scale(0));
   CHECK(std::abs(h32 - 20000) < std::abs(h8 - 20000));
   CHECK_THROWS_AS(integratePatches(clear, tregenzaPatches(), 0), dayflux::InternalError);
 }

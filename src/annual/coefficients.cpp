@@ -417,7 +417,8 @@ Coefficients computeCoefficients(const Scene& scene_in, const std::vector<Sensor
     const HemicubeLayout layout(solve.sensor_hemicube);
     HemicubeIntegrator integrator(layout, items,
                                   measuringOptions(solve.solver.hybrid, solve.sensor_exact));
-    std::vector<uint32_t> ids, beyond;
+    std::vector<uint32_t> ids, beyond, fine_beyond;
+    RefinedCells fine;
     std::vector<double> e(S);
     std::vector<double> factor(mesh.elements.size(), -1.0);
     std::vector<glm::dvec3> sun_scene;
@@ -432,14 +433,20 @@ Coefficients computeCoefficients(const Scene& scene_in, const std::vector<Sensor
       bool through = false;
       for (uint32_t id : ids) through = through || (items.isElement(id) && isTransition(mesh.elements[id - 1].role));
       const bool outdoors = surroundingsOf(items, layout, ids, sensor.position).outdoors();
-      if (through) {
+      // The same fine cells as a point-in-time solve's sensors, where thin occluders stand in
+      // front of the windows; looked beyond with the same fine cells.
+      refineOverTransitions(items, layout, sensor.position, frame, kSensorRefinement,
+                            sensorDrawSet(), fine);
+      beyond.clear();
+      if (through || !fine.empty()) {
         items.renderHemicube(layout, sensor.position, frame, beyond_draw, beyond);
         ++out.hemicubes;
       }
-      // The source a cell sees: through a transition (or, outdoors, directly) the sky patch,
-      // the ground or an exterior patch; -1 for nothing that carries daylight.
-      auto outsideSource = [&](size_t c, uint32_t id_beyond) -> int {
-        const glm::dvec3 d = frame.toWorld(layout.localDirection(c));
+      if (!fine.empty()) items.renderViews(fine.views, fine.width, fine.height, beyond_draw, fine_beyond);
+      // The source seen along world direction d past the transitions (`id_beyond`; or,
+      // outdoors, directly): the sky patch, the ground or an exterior patch; -1 for nothing that
+      // carries daylight.
+      auto outsideSource = [&](const glm::dvec3& d, uint32_t id_beyond) -> int {
         if (id_beyond == 0) {
           const sky::Enu enu = orientation.toEnu(d);
           return enu.z >= 0 ? sky::patchContaining(out.patches, enu) : int(col_ground);
@@ -449,19 +456,18 @@ Coefficients computeCoefficients(const Scene& scene_in, const std::vector<Sensor
         if (k.role != Role::Exterior || glm::dot(k.normal, sensor.position - k.centroid) <= 0) return -1;
         return extSource(id_beyond - 1);
       };
-      // Per cell: the source and the weight (pi x transmittance) a unit of its luminance gives.
-      auto cellSource = [&](size_t c, double& weight) -> int {
-        const uint32_t id = ids[c];
+      // Per cell (item `id` seen along d, `id_beyond` past it): the source and the weight
+      // (pi x transmittance) a unit of its luminance gives.
+      auto cellSource = [&](uint32_t id, const glm::dvec3& d, uint32_t id_beyond, double& weight) -> int {
         if (id == 0) {
           weight = kPiValue;
-          return outdoors ? outsideSource(c, 0) : -1;
+          return outdoors ? outsideSource(d, 0) : -1;
         }
         if (!items.isElement(id)) return -1;
         const Element& k = mesh.elements[id - 1];
         if (isTransition(k.role)) {
-          const glm::dvec3 d = frame.toWorld(layout.localDirection(c));
           weight = kPiValue * photopic(optics.transmittance(k, std::abs(glm::dot(d, k.normal))));
-          return outsideSource(c, beyond[c]);
+          return outsideSource(d, id_beyond);
         }
         if (k.role == Role::Exterior && outdoors) {
           weight = kPiValue;
@@ -469,9 +475,11 @@ Coefficients computeCoefficients(const Scene& scene_in, const std::vector<Sensor
         }
         return -1;
       };
+      auto beyondOf = [&](size_t c) { return beyond.empty() ? 0u : beyond[c]; };
       std::fill(e.begin(), e.end(), 0.0);
       glm::dvec3 empty;
-      const auto& shares = integrator.integrate(ids, sensor.position, frame, sensorSources(outdoors), nullptr, &empty);
+      const auto& shares = integrator.integrate(ids, sensor.position, frame, sensorSources(outdoors),
+                                                nullptr, &empty, &fine, nullptr);
       std::vector<uint32_t> marked;
       for (const HemicubeShare& s : shares) {
         const Element& k = mesh.elements[s.element];
@@ -485,22 +493,30 @@ Coefficients computeCoefficients(const Scene& scene_in, const std::vector<Sensor
           marked.push_back(s.element);
         } else {
           double weight = 0;
-          const int src = cellSource(size_t(s.ray_cell), weight);
+          const size_t c = size_t(s.ray_cell);
+          const int src = cellSource(ids[c], frame.toWorld(layout.localDirection(c)), beyondOf(c), weight);
           if (src >= 0) e[size_t(src)] += weight * s.scalar;
         }
       }
-      for (size_t c = 0; c < ids.size(); ++c) {
-        const uint32_t id = ids[c];
+      // What each cell (or, where refined, each fine cell) shows, times its element's factor.
+      auto addCell = [&](uint32_t id, const glm::dvec3& d, uint32_t id_beyond, double dff) {
         double f = 1;
         if (id != 0) {
-          if (!items.isElement(id) || factor[id - 1] < 0) continue;
+          if (!items.isElement(id) || factor[id - 1] < 0) return;
           f = factor[id - 1];
         } else if (!outdoors) {
-          continue;
+          return;
         }
         double weight = 0;
-        const int src = cellSource(c, weight);
-        if (src >= 0) e[size_t(src)] += weight * layout.deltaFormFactor(c) * f;
+        const int src = cellSource(id, d, id_beyond, weight);
+        if (src >= 0) e[size_t(src)] += weight * dff * f;
+      };
+      for (size_t c = 0; c < ids.size(); ++c) {
+        if (fine.refined(uint32_t(c))) continue;
+        addCell(ids[c], frame.toWorld(layout.localDirection(c)), beyondOf(c), layout.deltaFormFactor(c));
+      }
+      for (size_t q = 0; q < fine.ids.size(); ++q) {
+        addCell(fine.ids[q], frame.toWorld(fine.dir[q]), fine_beyond[fine.pixel[q]], fine.dff[q]);
       }
       for (uint32_t j : marked) factor[j] = -1;
       // Resolve the exterior's patches into the outside columns.
@@ -517,13 +533,20 @@ Coefficients computeCoefficients(const Scene& scene_in, const std::vector<Sensor
         const glm::dvec3 d = sun_scene[h];
         const double cos_s = glm::dot(d, sensor.direction);
         if (cos_s <= 0) continue;
-        const int c = layout.cellOf(frame.toLocal(d));
+        const glm::dvec3 local = frame.toLocal(d);
+        const int c = layout.cellOf(local);
         if (c < 0) continue;
-        const uint32_t id = ids[size_t(c)];
+        // A point's view of the sun: the fine cell where the cell was refined (a blind's slat).
+        uint32_t id = ids[size_t(c)], id_beyond = beyondOf(size_t(c));
+        if (fine.refined(uint32_t(c))) {
+          const uint32_t q = fine.first[size_t(c)] + uint32_t(layout.subCellOf(local, fine.k));
+          id = fine.ids[q];
+          id_beyond = fine_beyond[fine.pixel[q]];
+        }
         double t = 0;
         if (id == 0) {
           t = outdoors ? 1.0 : 0.0;
-        } else if (items.isElement(id) && isTransition(mesh.elements[id - 1].role) && beyond[size_t(c)] == 0) {
+        } else if (items.isElement(id) && isTransition(mesh.elements[id - 1].role) && id_beyond == 0) {
           const Element& w = mesh.elements[id - 1];
           t = photopic(optics.transmittance(w, std::abs(glm::dot(d, w.normal))));
         }

@@ -21,21 +21,26 @@ class DaylightView final : public OutsideView {
   void fillCells(const glm::dvec3& eye, const Frame& frame, const HemicubeLayout& layout,
                  const std::vector<uint32_t>& ids, bool outdoors,
                  std::vector<glm::dvec3>& weights) override;
+  void fillFineCells(const Frame& frame, const HemicubeLayout& layout, const RefinedCells& fine,
+                     bool outdoors, std::vector<glm::dvec3>& weights) override;
   glm::dvec3 directSun(const glm::dvec3& eye, const glm::dvec3& normal, const Frame& frame,
                        const HemicubeLayout& layout, const std::vector<uint32_t>& ids,
                        bool outdoors) override;
 
  private:
-  // pi times the luminance seen from `eye` in the cell of `beyond` (the second hemicube).
-  glm::dvec3 seen(const glm::dvec3& eye, const Frame& frame, const HemicubeLayout& layout,
-                  size_t cell) const;
+  // pi times the luminance seen from `eye` along world direction `d`, where the item buffer
+  // looking past the transition surfaces (the second hemicube, or its refined cells) shows
+  // `beyond`.
+  glm::dvec3 seen(const glm::dvec3& eye, const glm::dvec3& d, uint32_t beyond) const;
+  glm::dvec3 throughTransition(uint32_t id, const glm::dvec3& d, uint32_t beyond) const;
 
   ItemScene& items_;
   OutsideLuminance& outside_;
   TransitionOptics& optics_;
   const std::vector<glm::dvec3>& exitance_;
   const SunBeam* sun_;
-  std::vector<uint32_t> beyond_;
+  std::vector<uint32_t> beyond_, fine_beyond_;
+  glm::dvec3 eye_{0};
 };
 
 }  // namespace dayflux

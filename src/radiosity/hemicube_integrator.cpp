@@ -29,6 +29,17 @@ bool HemicubeIntegrator::rayReaches(const std::vector<uint32_t>& ids, const glm:
   return t < 0 || t >= distance * (1 - 1e-4) - 1e-7;
 }
 
+bool HemicubeIntegrator::notInFront(uint32_t seen, const glm::dvec3& eye, const glm::dvec3& dir,
+                                    uint32_t j) const {
+  const Element& e = mesh_.elements[j];
+  const double to_element = glm::dot(e.normal, e.centroid - eye) / glm::dot(e.normal, dir);
+  const ItemPlane& k = items_.plane(seen);
+  const double denom = glm::dot(k.normal, dir);
+  if (std::abs(denom) < 1e-12) return false;  // an occluder seen edge-on
+  const double to_seen = glm::dot(k.normal, k.point - eye) / denom;
+  return to_seen >= to_element * (1 - 1e-4) - 1e-7;
+}
+
 double HemicubeIntegrator::exactIfUnoccluded(const std::vector<uint32_t>& ids,
                                              const glm::dvec3& eye, const Frame& frame,
                                              uint32_t j) const {
@@ -48,16 +59,21 @@ double HemicubeIntegrator::exactIfUnoccluded(const std::vector<uint32_t>& ids,
   footprint_.clear();
   layout_.cellsInside(local, e.corners, 1.0 / 32, footprint_);
   for (uint32_t c : footprint_) {
+    if (fine_ && fine_->refined(c)) {
+      // Drawn finer here: every fine cell must pass (the outline's own fine cells may show a
+      // coplanar neighbour, which passes).
+      const uint32_t f0 = fine_->first[c];
+      for (uint32_t f = f0; f < f0 + fine_->perCoarse(); ++f) {
+        const uint32_t seen = fine_->ids[f];
+        if (seen == j + 1) continue;
+        if (seen == 0 || !notInFront(seen, eye, frame.toWorld(fine_->dir[f]), j)) return -1;
+      }
+      continue;
+    }
     const uint32_t seen = ids[c];
     if (seen == j + 1) continue;
     if (seen == 0) return -1;  // nothing drawn where the element should be: do not trust it
-    const glm::dvec3 dir = frame.toWorld(layout_.localDirection(c));
-    const double to_element = glm::dot(e.normal, e.centroid - eye) / glm::dot(e.normal, dir);
-    const ItemPlane& k = items_.plane(seen);
-    const double denom = glm::dot(k.normal, dir);
-    if (std::abs(denom) < 1e-12) return -1;  // an occluder seen edge-on
-    const double to_seen = glm::dot(k.normal, k.point - eye) / denom;
-    if (to_seen < to_element * (1 - 1e-4) - 1e-7) return -1;
+    if (!notInFront(seen, eye, frame.toWorld(layout_.localDirection(c)), j)) return -1;
   }
   // Lambert's contour integral over the element's edges.
   double sum = 0;
@@ -110,6 +126,25 @@ void HemicubeIntegrator::accumulateCells(const std::vector<uint32_t>& ids,
   for (uint32_t j : touched_) sum_[j] = glm::dvec3(sum_ff_[j]);
 }
 
+void HemicubeIntegrator::accumulateFineCells(const RefinedCells& fine,
+                                             const std::vector<glm::dvec3>* weights,
+                                             glm::dvec3& empty_sum) {
+  for (size_t f = 0; f < fine.ids.size(); ++f) {
+    const glm::dvec3 w = weights ? (*weights)[f] : glm::dvec3(1);
+    const uint32_t id = fine.ids[f];
+    if (id == 0) {
+      empty_sum += w * fine.dff[f];
+      continue;
+    }
+    if (!items_.isElement(id)) continue;
+    const uint32_t j = id - 1;
+    if (cells_[j] == 0) touched_.push_back(j);
+    ++cells_[j];
+    sum_[j] += w * fine.dff[f];
+    sum_ff_[j] += fine.dff[f];
+  }
+}
+
 bool HemicubeIntegrator::facing(uint32_t j, const glm::dvec3& eye) const {
   const Element& e = mesh_.elements[j];
   return glm::dot(e.normal, eye - e.centroid) > 0;
@@ -153,8 +188,9 @@ void HemicubeIntegrator::measure(const std::vector<uint32_t>& ids, const glm::dv
                                  const std::vector<glm::dvec3>* weights) {
   // A measurement wants each element's own form factor, not the cells' outline quantisation:
   // an element with cells is credited with its exact form factor where it is in full view (and
-  // the mean of what its cells show), with its cells where anything hides part of it. An
-  // element too small to get a cell is settled by the ray through its centre.
+  // the mean of what its cells show), with its cells where anything hides part of it (or where
+  // the exact credit is off). An element too small to get a cell is settled by the ray through
+  // its centre: the hybrid step.
   size_t rays = 0;
   for (uint32_t p = 0; p < mesh_.patches.size(); ++p) {
     const Patch& patch = mesh_.patches[p];
@@ -162,7 +198,7 @@ void HemicubeIntegrator::measure(const std::vector<uint32_t>& ids, const glm::dv
     for (uint32_t j = patch.first_element; j < patch.first_element + patch.element_count; ++j) {
       if (cells_[j] > 0) {
         if (!facing(j, eye)) continue;
-        const double exact = exactIfUnoccluded(ids, eye, frame, j);
+        const double exact = hybrid_.exact_in_view ? exactIfUnoccluded(ids, eye, frame, j) : -1;
         if (exact >= 0) {
           shares_.push_back({j, sum_[j] * (exact / sum_ff_[j]), -1, exact / sum_ff_[j]});
         } else {
@@ -260,9 +296,19 @@ void HemicubeIntegrator::shoot(const std::vector<uint32_t>& ids, const glm::dvec
 
 const std::vector<HemicubeShare>& HemicubeIntegrator::integrate(
     const std::vector<uint32_t>& ids, const glm::dvec3& eye, const Frame& frame,
-    RoleMask accept_roles, const std::vector<glm::dvec3>* weights, glm::dvec3* empty) {
+    RoleMask accept_roles, const std::vector<glm::dvec3>* weights, glm::dvec3* empty,
+    const RefinedCells* fine, const std::vector<glm::dvec3>* fine_weights) {
   glm::dvec3 empty_sum(0);
-  accumulateCells(ids, weights, empty_sum);
+  fine_ = fine && !fine->empty() ? fine : nullptr;
+  if (fine_) {
+    // The refined coarse cells are left out; their fine cells count instead.
+    masked_ids_ = ids;
+    for (uint32_t c = 0; c < masked_ids_.size(); ++c) {
+      if (fine_->refined(c)) masked_ids_[c] = kMasked;
+    }
+  }
+  accumulateCells(fine_ ? masked_ids_ : ids, weights, empty_sum);
+  if (fine_) accumulateFineCells(*fine_, fine_weights, empty_sum);
   if (empty) *empty = empty_sum;
   shares_.clear();
   fallback_.clear();
@@ -271,7 +317,7 @@ const std::vector<HemicubeShare>& HemicubeIntegrator::integrate(
     for (uint32_t j : touched_) {
       if (accepts(accept_roles, j) && facing(j, eye)) cellsOnly(j);
     }
-  } else if (hybrid_.exact_unoccluded) {
+  } else if (hybrid_.measurement) {
     measure(ids, eye, frame, accept_roles, weights);
   } else {
     shoot(ids, eye, frame, accept_roles, weights);

@@ -15,6 +15,7 @@
 #include "core/math.h"
 #include "radiosity/hemicube.h"
 #include "radiosity/item_scene.h"
+#include "radiosity/refinement.h"
 #include "scene/mesh.h"
 
 namespace dayflux {
@@ -22,13 +23,15 @@ namespace dayflux {
 struct HybridOptions {
   bool enabled = true;
   int threshold_cells = 128;
-  // For a measurement (a sensor): an element in full view (every cell inside its outline shows
-  // it) is credited with its exact form factor, its cells giving only the mean of the weights
-  // over it, so the edge cells' in-or-out quantisation (up to a percent or two) disappears;
-  // anything in front of part of it sends it to its cells; an element too small for any cell
-  // takes its centre ray's value unscaled. Off for shooting, where the cells' exact total
-  // (energy conservation) matters more.
-  bool exact_unoccluded = false;
+  // A measurement (a sensor) rather than a shot: nothing needs conserving, so each element with
+  // cells is credited with its own cells (not rescaled to its patch's total) and an element too
+  // small for any cell with its centre ray's value, unscaled.
+  bool measurement = false;
+  // In a measurement, an element in full view (every cell inside its outline shows it) is
+  // credited with its exact form factor, its cells giving only the mean of the weights over it,
+  // so the edge cells' in-or-out quantisation (up to a percent or two) disappears; anything in
+  // front of part of it sends it to its cells.
+  bool exact_in_view = true;
 };
 
 // One element's share of a hemicube.
@@ -51,12 +54,16 @@ class HemicubeIntegrator {
   //   a single-sided surface absorbs), proxies never do.
   // `weights`: per-cell RGB weight (flux or luminance per unit delta form factor), or nullptr for
   //   weight 1 in every cell.
+  // `fine`, `fine_weights`: where the hemicube was drawn finer, the fine cells and their weights
+  //   take the place of the coarse cells they divide (a measurement only).
   // Returns the shares; `empty` receives the weighted sum over cells where nothing was drawn.
   const std::vector<HemicubeShare>& integrate(const std::vector<uint32_t>& ids,
                                               const glm::dvec3& eye, const Frame& frame,
                                               RoleMask accepts,
                                               const std::vector<glm::dvec3>* weights,
-                                              glm::dvec3* empty = nullptr);
+                                              glm::dvec3* empty = nullptr,
+                                              const RefinedCells* fine = nullptr,
+                                              const std::vector<glm::dvec3>* fine_weights = nullptr);
 
   // How many elements the last integrate() settled by rays (for tests and statistics).
   size_t lastRayCount() const { return last_ray_count_; }
@@ -71,6 +78,10 @@ class HemicubeIntegrator {
   };
   void accumulateCells(const std::vector<uint32_t>& ids, const std::vector<glm::dvec3>* weights,
                        glm::dvec3& empty_sum);
+  void accumulateFineCells(const RefinedCells& fine, const std::vector<glm::dvec3>* weights,
+                           glm::dvec3& empty_sum);
+  // Whether the item `seen` in world direction `dir` lies at or beyond element j's plane.
+  bool notInFront(uint32_t seen, const glm::dvec3& eye, const glm::dvec3& dir, uint32_t j) const;
   void measure(const std::vector<uint32_t>& ids, const glm::dvec3& eye, const Frame& frame,
                RoleMask accept_roles, const std::vector<glm::dvec3>* weights);
   void shoot(const std::vector<uint32_t>& ids, const glm::dvec3& eye, const Frame& frame,
@@ -104,6 +115,9 @@ class HemicubeIntegrator {
   std::vector<uint32_t> pooled_cell_elements_;
   std::vector<uint32_t> small_;
   mutable std::vector<uint32_t> footprint_;
+  const RefinedCells* fine_ = nullptr;  // of the integration under way
+  static constexpr uint32_t kMasked = 0xFFFFFFFFu;  // a refined coarse cell: neither empty nor an item
+  std::vector<uint32_t> masked_ids_;
   size_t last_ray_count_ = 0;
 };
 

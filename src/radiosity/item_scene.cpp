@@ -81,6 +81,11 @@ void ItemScene::renderHemicube(const HemicubeLayout& layout, const glm::dvec3& e
                     groupMask(draw), draw.elements, yielding(draw), ids);
 }
 
+void ItemScene::renderViews(const std::vector<gl::View>& views, int width, int height,
+                            DrawSet draw, std::vector<uint32_t>& ids) {
+  renderer_->render(views, width, height, groupMask(draw), draw.elements, yielding(draw), ids);
+}
+
 void ItemScene::renderParallel(const glm::dvec3& origin, const glm::dvec3& right,
                                const glm::dvec3& up, const glm::dvec3& forward, double u0,
                                double u1, double v0, double v1, double depth, int width,

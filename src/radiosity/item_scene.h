@@ -40,6 +40,9 @@ class ItemScene {
 
   void renderHemicube(const HemicubeLayout& layout, const glm::dvec3& eye, const Frame& frame,
                       DrawSet draw, std::vector<uint32_t>& ids);
+  // Any perspective views into one width x height item buffer (a hemicube's refined regions).
+  void renderViews(const std::vector<gl::View>& views, int width, int height, DrawSet draw,
+                   std::vector<uint32_t>& ids);
   // Parallel projection looking along `forward` from the plane through `origin` spanned by
   // right/up, covering [u0,u1]x[v0,v1] of it and depths [0, depth].
   void renderParallel(const glm::dvec3& origin, const glm::dvec3& right, const glm::dvec3& up,

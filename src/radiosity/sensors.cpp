@@ -1,5 +1,7 @@
 #include "radiosity/sensors.h"
 
+#include <algorithm>
+
 namespace dayflux {
 
 DrawSet sensorDrawSet() {
@@ -11,7 +13,8 @@ RoleMask sensorSources(bool outdoors) {
 }
 
 HybridOptions measuringOptions(HybridOptions h, bool exact_in_view) {
-  h.exact_unoccluded = h.enabled && exact_in_view;
+  h.measurement = true;
+  h.exact_in_view = exact_in_view;
   return h;
 }
 
@@ -38,26 +41,39 @@ SensorReading SensorMeter::measure(const Sensor& sensor, const std::vector<glm::
   scene_.renderHemicube(layout_, sensor.position, frame, sensorDrawSet(), ids_);
 
   const SensorSurroundings where = surroundingsOf(scene_, layout_, ids_, sensor.position);
-  weights_.assign(ids_.size(), glm::dvec3(0));
-  for (size_t c = 0; c < ids_.size(); ++c) {
-    if (!scene_.isElement(ids_[c])) continue;
-    const uint32_t k = ids_[c] - 1;
-    const Element& e = elements[k];
-    if (glm::dot(e.normal, sensor.position - e.centroid) <= 0) continue;
-    // Indoors, the outside reaches a sensor only through transition surfaces: an exterior
-    // surface seen directly is seen through a crack in the model, and must not leak light.
-    if (e.role == Role::Exterior && !where.outdoors()) continue;
-    if (!isTransition(e.role)) weights_[c] = exitance[k];
+  if (outside) {
+    refineOverTransitions(scene_, layout_, sensor.position, frame, kSensorRefinement,
+                          sensorDrawSet(), fine_);
+  } else {
+    fine_.clear();
   }
+  // What a room surface seen in a cell gives: its exitance, from its front only. Indoors, the
+  // outside reaches a sensor only through transition surfaces: an exterior surface seen
+  // directly is seen through a crack in the model, and must not leak light.
+  auto surfaceWeight = [&](uint32_t id) {
+    if (!scene_.isElement(id)) return glm::dvec3(0);
+    const Element& e = elements[id - 1];
+    if (glm::dot(e.normal, sensor.position - e.centroid) <= 0) return glm::dvec3(0);
+    if (e.role == Role::Exterior && !where.outdoors()) return glm::dvec3(0);
+    return isTransition(e.role) ? glm::dvec3(0) : exitance[id - 1];
+  };
+  weights_.resize(ids_.size());
+  for (size_t c = 0; c < ids_.size(); ++c) weights_[c] = surfaceWeight(ids_[c]);
+  fine_weights_.resize(fine_.ids.size());
+  for (size_t f = 0; f < fine_.ids.size(); ++f) fine_weights_[f] = surfaceWeight(fine_.ids[f]);
   SensorReading r;
   r.inside_geometry = where.insideGeometry();
   r.outdoors = where.outdoors();
-  if (outside) outside->fillCells(sensor.position, frame, layout_, ids_, r.outdoors, weights_);
+  if (outside) {
+    outside->fillCells(sensor.position, frame, layout_, ids_, r.outdoors, weights_);
+    outside->fillFineCells(frame, layout_, fine_, r.outdoors, fine_weights_);
+  }
 
   glm::dvec3 empty(0);
   glm::dvec3 total(0);
   for (const auto& s : integrator_.integrate(ids_, sensor.position, frame,
-                                             sensorSources(r.outdoors), &weights_, &empty)) {
+                                             sensorSources(r.outdoors), &weights_, &empty,
+                                             &fine_, &fine_weights_)) {
     total += s.value;
   }
   total += empty;

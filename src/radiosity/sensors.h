@@ -8,6 +8,7 @@
 
 #include "radiosity/hemicube_integrator.h"
 #include "radiosity/item_scene.h"
+#include "radiosity/refinement.h"
 
 namespace dayflux {
 
@@ -27,6 +28,11 @@ class OutsideView {
   virtual void fillCells(const glm::dvec3& eye, const Frame& frame, const HemicubeLayout& layout,
                          const std::vector<uint32_t>& ids, bool outdoors,
                          std::vector<glm::dvec3>& weights) = 0;
+  // The same for the fine cells where the hemicube was refined (after fillCells, which has
+  // looked beyond the transition surfaces along the coarse cells).
+  virtual void fillFineCells(const Frame& frame, const HemicubeLayout& layout,
+                             const RefinedCells& fine, bool outdoors,
+                             std::vector<glm::dvec3>& weights) = 0;
   // Direct sun illuminance (RGB lux) on a receiver at `eye` facing `normal`, given what the
   // sensor's hemicube sees in the sun's direction.
   virtual glm::dvec3 directSun(const glm::dvec3& eye, const glm::dvec3& normal,
@@ -53,6 +59,9 @@ RoleMask sensorSources(bool outdoors);
 // the hybrid step's rays alone (for validating the hemicube itself).
 HybridOptions measuringOptions(HybridOptions hybrid, bool exact_in_view);
 
+// How many times finer a sensor's cells are drawn where something lies in front of a window.
+inline constexpr int kSensorRefinement = 4;
+
 // Where a sensor stands, from its hemicube's item buffer.
 struct SensorSurroundings {
   double back = 0;      // share of the view (by form factor) that is the back of a surface
@@ -78,6 +87,8 @@ class SensorMeter {
   HemicubeIntegrator integrator_;
   std::vector<uint32_t> ids_;
   std::vector<glm::dvec3> weights_;
+  RefinedCells fine_;
+  std::vector<glm::dvec3> fine_weights_;
 };
 
 }  // namespace dayflux

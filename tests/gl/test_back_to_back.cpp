@@ -112,7 +112,7 @@ void checkTwins(const Outcome& touching, const Outcome& apart) {
   REQUIRE(touching.lux.size() == apart.lux.size());
   for (size_t i = 0; i < touching.lux.size(); ++i) {
     CAPTURE(i);
-    CHECK(touching.lux[i] == doctest::Approx(apart.lux[i]).epsilon(0.005));
+    CHECK(touching.lux[i] == doctest::Approx(apart.lux[i]).epsilon(0.005).scale(0));
   }
 }
 

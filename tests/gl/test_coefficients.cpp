@@ -60,7 +60,7 @@ TEST_CASE("coefficients: an unobstructed upward sensor's coefficients sum to pi 
       // patches' outlines allows a little per patch, nothing in the sum.
       worst = std::max(worst, std::abs(c.sky[p] / c.patches[p].solid_angle_cos - 1));
     }
-    CHECK(sum == doctest::Approx(kPiValue).epsilon(0.005));
+    CHECK(sum == doctest::Approx(kPiValue).epsilon(0.005).scale(0));
     CHECK(worst < 0.1);
     CHECK(c.ground[0] == doctest::Approx(0.0).epsilon(1e-9));  // the ground is below its horizon
   }
@@ -109,7 +109,7 @@ TEST_CASE("coefficients: hours from coefficients equal direct solves of the same
                          w.dni > 0 ? int(h) : -1, total, beam);
     for (size_t s = 0; s < sensors.size(); ++s) {
       CAPTURE(s);
-      CHECK(total[s] == doctest::Approx(direct.readings[s].illuminance).epsilon(0.01));
+      CHECK(total[s] == doctest::Approx(direct.readings[s].illuminance).epsilon(0.01).scale(0));
       CHECK(beam[s] == doctest::Approx(direct.readings[s].sun).epsilon(0.01));
     }
   }

@@ -102,8 +102,8 @@ TEST_CASE("daylight: sky component under a 1 x 1 m roof opening (VALIDATION 5.2)
     CAPTURE(row.h);
     const Scene scene = roofRoom(1 + row.h, false);
     const std::vector<Sensor> s{{{0, 1, 0}, {0, 1, 0}}};
-    CHECK(100 * solveSensors(scene, Sky::Uniform, s)[0] == doctest::Approx(row.uniform).epsilon(0.02));
-    CHECK(100 * solveSensors(scene, Sky::Overcast, s)[0] == doctest::Approx(row.overcast).epsilon(0.02));
+    CHECK(100 * solveSensors(scene, Sky::Uniform, s)[0] == doctest::Approx(row.uniform).epsilon(0.02).scale(0));
+    CHECK(100 * solveSensors(scene, Sky::Overcast, s)[0] == doctest::Approx(row.overcast).epsilon(0.02).scale(0));
   }
 }
 
@@ -115,17 +115,17 @@ TEST_CASE("daylight: sky component off the axis of a roof opening, h = 3 m (VALI
   const double u_expected[] = {3.2408, 2.7989, 1.6911}, o_expected[] = {4.1085, 3.4668, 1.9358};
   for (int i = 0; i < 3; ++i) {
     CAPTURE(i);
-    CHECK(100 * uniform[size_t(i)] == doctest::Approx(u_expected[i]).epsilon(0.02));
-    CHECK(100 * overcast[size_t(i)] == doctest::Approx(o_expected[i]).epsilon(0.02));
+    CHECK(100 * uniform[size_t(i)] == doctest::Approx(u_expected[i]).epsilon(0.02).scale(0));
+    CHECK(100 * overcast[size_t(i)] == doctest::Approx(o_expected[i]).epsilon(0.02).scale(0));
   }
 }
 
 TEST_CASE("daylight: the reference quadrature reproduces VALIDATION 5.2 (a check of the check)") {
   const glm::dvec3 o(-0.5, 4, -0.5), u(1, 0, 0), v(0, 0, 1);
   CHECK(100 * skyComponent(Sky::Uniform, {0, 1, 0}, {0, 1, 0}, o, u, v, noLoss) ==
-        doctest::Approx(3.4107).epsilon(1e-4));
+        doctest::Approx(3.4107).epsilon(1e-4).scale(0));
   CHECK(100 * skyComponent(Sky::Overcast, {0, 1, 0}, {0, 1, 0}, o, u, v, noLoss) ==
-        doctest::Approx(4.3590).epsilon(1e-4));
+        doctest::Approx(4.3590).epsilon(1e-4).scale(0));
 }
 
 TEST_CASE("daylight: glazed roof light, with the pane's angular transmittance") {
@@ -144,7 +144,7 @@ TEST_CASE("daylight: glazed roof light, with the pane's angular transmittance") 
       for (size_t i = 0; i < s.size(); ++i) {
         CAPTURE(i);
         const double expected = skyComponent(sky, s[i].position, s[i].direction, o, u, v, transmit);
-        CHECK(sc[i] == doctest::Approx(expected).epsilon(0.02));
+        CHECK(sc[i] == doctest::Approx(expected).epsilon(0.02).scale(0));
         // The glass costs more than its normal transmittance where the view is oblique.
         CHECK(sc[i] < 0.88 * skyComponent(sky, s[i].position, s[i].direction, o, u, v, noLoss));
       }
@@ -186,8 +186,8 @@ TEST_CASE("daylight: sky component beside a facade opening (VALIDATION 5.3)") {
     CAPTURE(row.d);
     const Scene scene = facadeRoom(row.w, row.h, false);
     const std::vector<Sensor> s{{{0, 1, row.d}, {0, 1, 0}}};
-    CHECK(100 * solveSensors(scene, Sky::Uniform, s)[0] == doctest::Approx(row.uniform).epsilon(0.02));
-    CHECK(100 * solveSensors(scene, Sky::Overcast, s)[0] == doctest::Approx(row.overcast).epsilon(0.02));
+    CHECK(100 * solveSensors(scene, Sky::Uniform, s)[0] == doctest::Approx(row.uniform).epsilon(0.02).scale(0));
+    CHECK(100 * solveSensors(scene, Sky::Overcast, s)[0] == doctest::Approx(row.overcast).epsilon(0.02).scale(0));
   }
 }
 
@@ -206,7 +206,7 @@ TEST_CASE("daylight: glazed facade window, with the pane's angular transmittance
       CAPTURE(i);
       const double expected = skyComponent(sky, s[i].position, s[i].direction, o, u, v,
                                            [&](double c) { return t(c); });
-      CHECK(sc[i] == doctest::Approx(expected).epsilon(0.02));
+      CHECK(sc[i] == doctest::Approx(expected).epsilon(0.02).scale(0));
     }
   }
 }

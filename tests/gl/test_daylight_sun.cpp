@@ -87,11 +87,11 @@ TEST_CASE("sun: the sun patch on the floor matches the window's projection and E
     }
     centroid /= lit_area;
     const double element = r.mesh.element_size;
-    CHECK(lit_area == doctest::Approx(2 * (z1 - z0)).epsilon(element * 2 * 2 / (2 * (z1 - z0))));
+    CHECK(lit_area == doctest::Approx(2 * (z1 - z0)).epsilon(element * 2 * 2 / (2 * (z1 - z0))).scale(0));
     CHECK(std::abs(centroid.x - 2) < element);
     CHECK(std::abs(centroid.z - 0.5 * (z0 + z1)) < element);
     CHECK(inside_worst < 0.01);
-    CHECK(r.sun_flux == doctest::Approx(kDirectNormal * std::cos(a) * 2 * t).epsilon(0.01));
+    CHECK(r.sun_flux == doctest::Approx(kDirectNormal * std::cos(a) * 2 * t).epsilon(0.01).scale(0));
   }
 }
 
@@ -148,11 +148,11 @@ TEST_CASE("sun: a window that sees only the ground passes the virtual ground's l
   Progress quiet(true);
   const SolveResult r = solveScene(sb.build(), req, quiet, {{p, down}});
   const double ground = 0.3 * 10000 / kPiValue;
-  CHECK(r.daylight.ground_luminance == doctest::Approx(ground));
+  CHECK(r.daylight.ground_luminance == doctest::Approx(ground).scale(0));
   // All the hatch passes is ground light: pi L_g A.
-  CHECK(r.transmitted_flux == doctest::Approx(kPiValue * ground * 1.0).epsilon(0.005));
+  CHECK(r.transmitted_flux == doctest::Approx(kPiValue * ground * 1.0).epsilon(0.005).scale(0));
   const double expected = kPiValue * ground * test::pointToPolygon(p, down, {o, o + u, o + u + v, o + v});
-  CHECK(r.readings[0].illuminance == doctest::Approx(expected).epsilon(0.01));
+  CHECK(r.readings[0].illuminance == doctest::Approx(expected).epsilon(0.01).scale(0));
 }
 
 TEST_CASE("sun: a narrow window under an overcast sky lights the floor smoothly, without spokes") {
@@ -232,7 +232,7 @@ TEST_CASE("sun: a window modelled facing outwards is turned round, with a warnin
   bool warned = false;
   for (const auto& w : turned.warnings) warned = warned || w.find("window") != std::string::npos;
   CHECK(warned);
-  CHECK(turned.sun_flux == doctest::Approx(right.sun_flux).epsilon(1e-9));
+  CHECK(turned.sun_flux == doctest::Approx(right.sun_flux).epsilon(1e-9).scale(0));
   for (const auto& w : right.warnings) CHECK(w.find("turned it round") == std::string::npos);
 }
 

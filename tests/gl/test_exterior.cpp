@@ -49,7 +49,7 @@ TEST_CASE("exterior: an open horizontal plane receives the sky's horizontal illu
   sb.rectangle({-5, 0, -5}, {0, 0, 10}, {10, 0, 0}, sb.material(glm::dvec3(0.3)), Role::Exterior);
   const auto lux = exteriorDirect(sb.build(), uniformWithSun(0.2), 0);
   const double expected = 10000 + 30000 * std::sin(35 * kPiValue / 180);  // no ground light on it
-  for (double e : lux) CHECK(e == doctest::Approx(expected).epsilon(0.002));
+  for (double e : lux) CHECK(e == doctest::Approx(expected).epsilon(0.002).scale(0));
 }
 
 TEST_CASE("exterior: an open south wall receives half the sky, half the ground and the sun") {
@@ -62,8 +62,8 @@ TEST_CASE("exterior: an open south wall receives half the sky, half the ground a
   const double expected = 10000 / 2 + 0.2 * global / 2 + 30000 * std::cos(a);
   double mean = 0;
   for (double e : lux) mean += e / double(lux.size());
-  for (double e : lux) CHECK(e == doctest::Approx(expected).epsilon(0.01));
-  CHECK(mean == doctest::Approx(expected).epsilon(0.005));
+  for (double e : lux) CHECK(e == doctest::Approx(expected).epsilon(0.01).scale(0));
+  CHECK(mean == doctest::Approx(expected).epsilon(0.005).scale(0));
 }
 
 TEST_CASE("exterior: the ground's reflection reaches a sensor through a floor hatch") {
@@ -96,5 +96,5 @@ TEST_CASE("exterior: the ground's reflection reaches a sensor through a floor ha
   Progress quiet(true);
   const SolveResult r = solveScene(sb.build(), req, quiet, {{p, down}});
   const double expected = 0.5 * 10000 * test::pointToPolygon(p, down, {o, o + u, o + u + v, o + v});
-  CHECK(r.readings[0].illuminance == doctest::Approx(expected).epsilon(0.02));
+  CHECK(r.readings[0].illuminance == doctest::Approx(expected).epsilon(0.02).scale(0));
 }

@@ -71,26 +71,26 @@ Scene perpendicular(double l, double w, double h) {
 TEST_CASE("hemicube: directly opposed unit squares one apart (Hottel 0.199825)") {
   Setup s(opposed(1, 1, 1), 1.0 / 16);
   const double f = s.surfaceToSurface(0, 1);
-  CHECK(f == doctest::Approx(0.199825).epsilon(0.005));
+  CHECK(f == doctest::Approx(0.199825).epsilon(0.005).scale(0));
 }
 
 TEST_CASE("hemicube: opposed rectangles 2 x 1 one apart (0.285875)") {
   Setup s(opposed(2, 1, 1), 1.0 / 12);
-  CHECK(s.surfaceToSurface(0, 1) == doctest::Approx(0.285875).epsilon(0.005));
+  CHECK(s.surfaceToSurface(0, 1) == doctest::Approx(0.285875).epsilon(0.005).scale(0));
 }
 
 TEST_CASE("hemicube: perpendicular unit squares sharing an edge (0.200044)") {
   Setup s(perpendicular(1, 1, 1), 1.0 / 16);
-  CHECK(s.surfaceToSurface(0, 1) == doctest::Approx(0.200044).epsilon(0.005));
+  CHECK(s.surfaceToSurface(0, 1) == doctest::Approx(0.200044).epsilon(0.005).scale(0));
 }
 
 TEST_CASE("hemicube: reciprocity of perpendicular rectangles 1 x 2 and 1 x 1") {
   // l = 1, w = 2, h = 1: F12 = 0.116426, F21 = 0.232853 (VALIDATION 6.4).
   Setup s(perpendicular(1, 2, 1), 1.0 / 12);
   const double f12 = s.surfaceToSurface(0, 1), f21 = s.surfaceToSurface(1, 0);
-  CHECK(f12 == doctest::Approx(0.116426).epsilon(0.005));
-  CHECK(f21 == doctest::Approx(0.232853).epsilon(0.005));
-  CHECK(2 * f12 == doctest::Approx(1 * f21).epsilon(0.01));
+  CHECK(f12 == doctest::Approx(0.116426).epsilon(0.005).scale(0));
+  CHECK(f21 == doctest::Approx(0.232853).epsilon(0.005).scale(0));
+  CHECK(2 * f12 == doctest::Approx(1 * f21).epsilon(0.01).scale(0));
 }
 
 TEST_CASE("hemicube: differential element to a parallel rectangle through its corner") {
@@ -107,7 +107,7 @@ TEST_CASE("hemicube: differential element to a parallel rectangle through its co
     sb.rectangle({0, k.c, 0}, {k.a, 0, 0}, {0, 0, k.b}, m);  // faces down
     sb.rectangle({-1, -0.01, -1}, {0, 0, 0.5}, {0.5, 0, 0}, m);  // somewhere to stand
     Setup s(sb.build(), 0.1);
-    CHECK(s.pointToSurface({0, 0, 0}, {0, 1, 0}, 0) == doctest::Approx(k.expected).epsilon(0.005));
+    CHECK(s.pointToSurface({0, 0, 0}, {0, 1, 0}, 0) == doctest::Approx(k.expected).epsilon(0.005).scale(0));
   }
 }
 
@@ -125,7 +125,7 @@ TEST_CASE("hemicube: differential element to a perpendicular rectangle") {
     // Wall in the plane z = -d facing +z, spanning x in [0, w], y in [0, h].
     sb.rectangle({0, 0, -k.d}, {k.w, 0, 0}, {0, k.h, 0}, m);
     Setup s(sb.build(), 0.1);
-    CHECK(s.pointToSurface({0, 0, 0}, {0, 1, 0}, 0) == doctest::Approx(k.expected).epsilon(0.005));
+    CHECK(s.pointToSurface({0, 0, 0}, {0, 1, 0}, 0) == doctest::Approx(k.expected).epsilon(0.005).scale(0));
   }
 }
 
@@ -145,9 +145,9 @@ TEST_CASE("hemicube: the rows of a closed cube sum to one") {
   CHECK(worst < 0.005);
   double floor_sum = 0;
   for (uint32_t k = 1; k < 6; ++k) floor_sum += s.surfaceToSurface(0, k);
-  CHECK(floor_sum == doctest::Approx(1.0).epsilon(0.005));
-  CHECK(s.surfaceToSurface(0, 1) == doctest::Approx(0.199825).epsilon(0.005));
-  CHECK(s.surfaceToSurface(0, 2) == doctest::Approx(0.200044).epsilon(0.005));
+  CHECK(floor_sum == doctest::Approx(1.0).epsilon(0.005).scale(0));
+  CHECK(s.surfaceToSurface(0, 1) == doctest::Approx(0.199825).epsilon(0.005).scale(0));
+  CHECK(s.surfaceToSurface(0, 2) == doctest::Approx(0.200044).epsilon(0.005).scale(0));
 }
 
 TEST_CASE("hemicube: delta form factors sum to one over the five faces") {
@@ -158,7 +158,7 @@ TEST_CASE("hemicube: delta form factors sum to one over the five faces") {
       total += layout.deltaFormFactor(c);
       if (c < size_t(n) * n) top += layout.deltaFormFactor(c);
     }
-    CHECK(total == doctest::Approx(1.0).epsilon(1e-12));
-    CHECK(top == doctest::Approx(4 * 0.138532).epsilon(1e-5));
+    CHECK(total == doctest::Approx(1.0).epsilon(1e-12).scale(0));
+    CHECK(top == doctest::Approx(4 * 0.138532).epsilon(1e-5).scale(0));
   }
 }

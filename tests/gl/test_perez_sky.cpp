@@ -247,11 +247,11 @@ std::vector<Row> compare(const Scene& scene, const Opening& w, const SkyCase& s,
   const SolveResult r = solveScene(scene, perezRequest(s, sun_azimuth), quiet, sensors);
   REQUIRE(r.readings.size() == sensors.size());
   // The level of the sky and of the sun: the efficacy model, independently implemented.
-  CHECK(r.daylight.diffuse_horizontal == doctest::Approx(sky.model.e_vdh).epsilon(1e-9));
+  CHECK(r.daylight.diffuse_horizontal == doctest::Approx(sky.model.e_vdh).epsilon(1e-9).scale(0));
   CHECK(r.daylight.sun.direct_normal == doctest::Approx(sky.model.e_vdn).epsilon(1e-9));
   // The shape's normalisation: the zenith luminance follows from the integral of the dome.
   CHECK(r.daylight.sky->zenithLuminance() ==
-        doctest::Approx(sky.luminance({0, 1, 0})).epsilon(1e-5));
+        doctest::Approx(sky.luminance({0, 1, 0})).epsilon(1e-5).scale(0));
   const glm::dvec3 nw = glm::normalize(glm::cross(w.u, w.v));
   std::vector<Row> rows;
   for (size_t i = 0; i < sensors.size(); ++i) {
@@ -271,9 +271,9 @@ std::vector<Row> compare(const Scene& scene, const Opening& w, const SkyCase& s,
     const SensorReading& got = r.readings[i];
     const double got_diffuse = got.illuminance - got.sun;
     REQUIRE(diffuse > 0);
-    CHECK(got_diffuse == doctest::Approx(diffuse).epsilon(0.01));
+    CHECK(got_diffuse == doctest::Approx(diffuse).epsilon(0.01).scale(0));
     if (seen) {
-      CHECK(got.sun == doctest::Approx(sun_ref).epsilon(0.01));
+      CHECK(got.sun == doctest::Approx(sun_ref).epsilon(0.01).scale(0));
     } else {
       CHECK(got.sun == 0);
     }
@@ -361,7 +361,7 @@ TEST_CASE("perez sky: the reference reproduces VALIDATION 3.5 (a check of the ch
           doctest::Approx(x.lv_zenith).epsilon(1e-5));
     // The dome's integral does not depend on the sun's azimuth; about the sun, to 1e-9.
     const glm::dvec3 sun = sunScene(90 - s.zenith_deg, 123);
-    CHECK(ref::horizontalIntegral(m, {0, 1, 0}, sun) == doctest::Approx(x.integral).epsilon(1e-9));
+    CHECK(ref::horizontalIntegral(m, {0, 1, 0}, sun) == doctest::Approx(x.integral).epsilon(1e-9).scale(0));
   }
 }
 
@@ -377,10 +377,10 @@ TEST_CASE("perez sky: the cone quadrature against closed forms and against itsel
     std::vector<glm::dvec3> cone = ref::coneThrough(at_sill.position, facade.corners());
     cone.push_back({0, 1, 0});
     const double e = ref::integrateCone(pole, cone, [](const glm::dvec3& d) { return d.y; });
-    CHECK(100 * e / ref::kPi == doctest::Approx(7.1093).epsilon(1e-5));
+    CHECK(100 * e / ref::kPi == doctest::Approx(7.1093).epsilon(1e-5).scale(0));
     const double r = ref::integrateCone(pole, ref::coneThrough(at_sill.position, roof.corners()),
                                         [](const glm::dvec3& d) { return d.y; });
-    CHECK(100 * r / ref::kPi == doctest::Approx(3.4107).epsilon(1e-4));
+    CHECK(100 * r / ref::kPi == doctest::Approx(3.4107).epsilon(1e-4).scale(0));
   }
   // The clear bin-8 sky with the sun inside the opening, and with the sun just outside its edge:
   // halving every panel changes nothing at 1e-8.
@@ -394,7 +394,7 @@ TEST_CASE("perez sky: the cone quadrature against closed forms and against itsel
     const Sensor sn{onSunRay(target, sky.sun, 0.85), {0, 1, 0}};
     const auto unit = [](double) { return 1.0; };
     const double coarse = refDiffuse(sky, w, sn, unit), finer = refDiffuse(sky, w, sn, unit, fine);
-    CHECK(coarse == doctest::Approx(finer).epsilon(1e-8));
+    CHECK(coarse == doctest::Approx(finer).epsilon(1e-8).scale(0));
   }
 }
 

@@ -47,8 +47,8 @@ TEST_CASE("render: a luminous-ceiling box has the expected luminance at known pi
   cam.direction = {0, 1, 0};
   FloatImage up = renderer.render(cam, SceneRenderer::Transitions::Glass);
   for (int p : {0, 50, 100, 150, 200}) {
-    CHECK(up.at(p, 100, 1) == doctest::Approx(200).epsilon(0.02));
-    CHECK(up.at(100, p, 1) == doctest::Approx(200).epsilon(0.02));
+    CHECK(up.at(p, 100, 1) == doctest::Approx(200).epsilon(0.02).scale(0));
+    CHECK(up.at(100, p, 1) == doctest::Approx(200).epsilon(0.02).scale(0));
   }
   // Looking straight down at the floor from 1.5 m with a 90 degree view: pixel column c sees
   // x = 2 + 1.5 * ndc(c) (the right-hand vector is +x for a camera looking down with -z up).
@@ -61,6 +61,6 @@ TEST_CASE("render: a luminous-ceiling box has the expected luminance at known pi
     const double ndc = (column + 0.5) / 201 * 2 - 1;
     const glm::dvec3 point(2 + 1.5 * ndc, 0, 2);
     const double e = kPiValue * 200 * test::pointToPolygon(point, {0, 1, 0}, ceiling_polygon);
-    CHECK(down.at(column, 100, 1) == doctest::Approx(0.5 * e / kPiValue).epsilon(0.02));
+    CHECK(down.at(column, 100, 1) == doctest::Approx(0.5 * e / kPiValue).epsilon(0.02).scale(0));
   }
 }

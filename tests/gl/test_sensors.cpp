@@ -56,7 +56,7 @@ TEST_CASE("sensor: illuminance under a luminous rectangle matches Lambert's cont
                           Point{"off to the side", {1.6, 0.2, 1.1}}}) {
     CAPTURE(pt.where);
     const double e = panel.measure(pt.p, up), expected = panel.expected(pt.p, up);
-    CHECK(e == doctest::Approx(expected).epsilon(0.01));
+    CHECK(e == doctest::Approx(expected).epsilon(0.01).scale(0));
   }
 }
 
@@ -64,10 +64,10 @@ TEST_CASE("sensor: a sensor turned 90 degrees sees the rectangle edge-on from th
   Panel panel;
   // Facing +x, below and to the -x side of the panel: the whole panel is in front of it.
   const glm::dvec3 p(-1.2, 0.8, 0.1), n(1, 0, 0);
-  CHECK(panel.measure(p, n) == doctest::Approx(panel.expected(p, n)).epsilon(0.01));
+  CHECK(panel.measure(p, n) == doctest::Approx(panel.expected(p, n)).epsilon(0.01).scale(0));
   // Facing -z from beyond the panel's far edge.
   const glm::dvec3 q(0.3, 0.9, 1.5), m(0, 0, -1);
-  CHECK(panel.measure(q, m) == doctest::Approx(panel.expected(q, m)).epsilon(0.01));
+  CHECK(panel.measure(q, m) == doctest::Approx(panel.expected(q, m)).epsilon(0.01).scale(0));
 }
 
 TEST_CASE("sensor: a sensor facing away from the light receives nothing") {

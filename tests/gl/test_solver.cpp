@@ -34,14 +34,14 @@ TEST_CASE("solver: closed box with a luminous ceiling conserves energy and meets
     REQUIRE(stats.converged);
     const double area = 2 * (4 * 3 + 3 * 5 + 4 * 5);
     const double emitted = kPiValue * 100.0 * 4 * 5;
-    CHECK(stats.injected == doctest::Approx(emitted).epsilon(1e-9));
+    CHECK(stats.injected == doctest::Approx(emitted).epsilon(1e-9).scale(0));
     // Every lumen is absorbed somewhere or still waiting to be shot.
-    CHECK(stats.absorbed + stats.unshot + stats.escaped == doctest::Approx(emitted).epsilon(1e-9));
+    CHECK(stats.absorbed + stats.unshot + stats.escaped == doctest::Approx(emitted).epsilon(1e-9).scale(0));
     CHECK(stats.escaped < 1e-3 * emitted);
-    CHECK(stats.absorbed + stats.unshot == doctest::Approx(emitted).epsilon(0.001));
+    CHECK(stats.absorbed + stats.unshot == doctest::Approx(emitted).epsilon(0.001).scale(0));
     double incident = 0;
     for (uint32_t j = 0; j < mesh.elements.size(); ++j) incident += photopic(solver.incident()[j]);
-    CHECK(incident / area == doctest::Approx(emitted / (area * (1 - rho))).epsilon(0.01));
+    CHECK(incident / area == doctest::Approx(emitted / (area * (1 - rho))).epsilon(0.01).scale(0));
   }
 }
 
@@ -95,7 +95,7 @@ TEST_CASE("solver: the hybrid step removes mottling on a floor meshed finer than
   mean /= double(with.size());
   for (double x : with) worst = std::max(worst, std::abs(x - 1));
   CHECK(noise(with) < 0.01);
-  CHECK(mean == doctest::Approx(1.0).epsilon(0.01));
+  CHECK(mean == doctest::Approx(1.0).epsilon(0.01).scale(0));
   CHECK(worst < 0.03);
   // The same floor counting cells only: whole cells per element make it blotchy, and the same
   // criterion fails by a wide margin.

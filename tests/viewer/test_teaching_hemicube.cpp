@@ -74,9 +74,9 @@ TEST_CASE("teaching: the hemicube summed is the element's form-factor row in the
                                           TeachingSolve::interiorReceivers(), e.centroid, e.normal);
     REQUIRE(p.ids.size() == solver.layout().cellCount());
     CHECK(p.row_total > 0.5);
-    CHECK(p.cells_total == doctest::Approx(p.row_total).epsilon(0.001));
+    CHECK(p.cells_total == doctest::Approx(p.row_total).epsilon(0.001).scale(0));
     // Every cell is accounted for: the delta form factors of the whole hemicube sum to 1.
-    CHECK(p.cells_total + p.transitions + p.occluders + p.empty == doctest::Approx(1.0).epsilon(1e-6));
+    CHECK(p.cells_total + p.transitions + p.occluders + p.empty == doctest::Approx(1.0).epsilon(1e-6).scale(0));
   }
 }
 
@@ -99,7 +99,7 @@ TEST_CASE("teaching: without the hybrid step every element's share is its cells'
       if (it == row.end() || std::abs(it->second - f) > 1e-3 * f + 1e-12) ++wrong;
     }
     CHECK(wrong == 0);
-    CHECK(p.cells_total == doctest::Approx(p.row_total).epsilon(0.001));
+    CHECK(p.cells_total == doctest::Approx(p.row_total).epsilon(0.001).scale(0));
   }
 }
 
@@ -140,7 +140,7 @@ TEST_CASE("teaching: a live solve steps shot by shot and shows the shooter's hem
   // The shooter's hemicube is the one the solver used: its row sums to its cells.
   teaching.selectPatch(solve.lastShot()->patch);
   REQUIRE(teaching.hemicube());
-  CHECK(teaching.hemicube()->cells_total == doctest::Approx(teaching.hemicube()->row_total).epsilon(0.001));
+  CHECK(teaching.hemicube()->cells_total == doctest::Approx(teaching.hemicube()->row_total).epsilon(0.001).scale(0));
   // Picking an element colours the room by its form factors; a frame draws.
   teaching.selectElement(solve.mesh().patches[solve.lastShot()->patch].first_element, false);
   CHECK(teaching.colouring() == TeachingMode::Colouring::FormFactors);
