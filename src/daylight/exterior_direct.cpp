@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "daylight/projection_tiles.h"
-#include "daylight/projection_probes.h"
 #include "sky/tregenza.h"
 
 namespace dayflux {
@@ -35,14 +34,29 @@ void projectDirectional(ItemScene& items, const glm::dvec3& to_source, double no
                               options.max_tile);
   std::vector<std::vector<uint32_t>> tile_ids(plane.tiles().size());
   std::vector<uint32_t> cells(mesh.elements.size(), 0);
+  std::vector<int> receiver(mesh.elements.size(), -1);
+  std::vector<std::vector<glm::dvec2>> outlines;
+  for (uint32_t j : facing) {
+    receiver[j] = int(outlines.size());
+    const Element& e = mesh.elements[j];
+    outlines.emplace_back();
+    for (int k = 0; k < e.corners; ++k) {
+      const glm::dvec3 q = plane.project(mesh.corner(e, k));
+      outlines.back().push_back({q.x, q.y});
+    }
+  }
+  FullLightCount full(plane, std::move(outlines));
   for (size_t t = 0; t < plane.tiles().size(); ++t) {
     const ProjectionTile& tile = plane.tiles()[t];
     items.renderParallel(plane.origin(), plane.right(), plane.up(), plane.forward(), tile.u0,
                          tile.u0 + tile.width * cell_size, tile.v0,
                          tile.v0 + tile.height * cell_size, plane.depth(), tile.width, tile.height,
                          draw, tile_ids[t]);
-    for (uint32_t id : tile_ids[t]) {
-      if (items.isElement(id)) ++cells[id - 1];
+    for (size_t c = 0; c < tile_ids[t].size(); ++c) {
+      const uint32_t id = tile_ids[t][c];
+      if (!items.isElement(id)) continue;
+      ++cells[id - 1];
+      if (receiver[id - 1] >= 0) full.seen(size_t(receiver[id - 1]), int(t), int(c), true);
     }
   }
   // Is element j what the light meets first at point q on it?
@@ -63,13 +77,12 @@ void projectDirectional(ItemScene& items, const glm::dvec3& to_source, double no
   for (uint32_t j : facing) {
     const Element& e = mesh.elements[j];
     const double projected = e.area * glm::dot(e.normal, source);
-    const ProbeResult probes = probeElement(mesh, e, [&](const glm::dvec3& q) { return litAt(j, q); });
-    if (probes == ProbeResult::AllLit) {
+    if (full.full(size_t(receiver[j]))) {
       // In full light: the exact projected area, free of the cells' quantisation.
       deliver(j, normal_illuminance * projected);
     } else if (projected < threshold * cell_area) {
       // Too small for the cells (the hybrid step): all or nothing by the ray through its centre.
-      if (probes == ProbeResult::CentreLit) deliver(j, normal_illuminance * projected);
+      if (litAt(j, e.centroid)) deliver(j, normal_illuminance * projected);
     } else if (cells[j] > 0) {
       // Partly shaded: the cells it covers.
       deliver(j, std::min(projected, cells[j] * cell_area) * normal_illuminance);

@@ -63,4 +63,76 @@ bool ProjectionPlane::cellAt(double u, double v, int& tile, int& cell) const {
   return true;
 }
 
+glm::dvec2 ProjectionPlane::cellCentre(int tile, int cell) const {
+  const ProjectionTile& t = tiles_[size_t(tile)];
+  return {t.u0 + (cell % t.width + 0.5) * cell_, t.v0 + (cell / t.width + 0.5) * cell_};
+}
+
+namespace {
+constexpr double kInnerMargin = 1.0 / 64;  // of a cell
+}  // namespace
+
+FullLightCount::FullLightCount(const ProjectionPlane& plane,
+                               std::vector<std::vector<glm::dvec2>> outlines)
+    : plane_(plane),
+      outlines_(std::move(outlines)),
+      inner_(outlines_.size(), 0),
+      lit_inner_(outlines_.size(), 0),
+      dark_(outlines_.size(), 0) {
+  // How many cell centres lie inside each outline: a scan over the rows it spans.
+  const double c = plane.cellSize(), m = kInnerMargin * c;
+  for (size_t r = 0; r < outlines_.size(); ++r) {
+    const auto& o = outlines_[r];
+    double v_lo = 1e300, v_hi = -1e300;
+    for (const auto& q : o) {
+      v_lo = std::min(v_lo, q.y);
+      v_hi = std::max(v_hi, q.y);
+    }
+    // Cell centres sit at origin + (k + 0.5) c in the plane's grid; any tile's corner is on it.
+    const double v0 = plane.tiles().empty() ? 0.0 : plane.tiles()[0].v0;
+    const double u0 = plane.tiles().empty() ? 0.0 : plane.tiles()[0].u0;
+    for (long k = long(std::ceil((v_lo + m - v0) / c - 0.5)); v0 + (k + 0.5) * c < v_hi - m; ++k) {
+      const double v = v0 + (k + 0.5) * c;
+      double u_lo = 1e300, u_hi = -1e300;
+      for (size_t e = 0; e < o.size(); ++e) {
+        const glm::dvec2 &a = o[e], &b = o[(e + 1) % o.size()];
+        if ((a.y - v) * (b.y - v) > 0 || a.y == b.y) continue;
+        const double u = a.x + (v - a.y) / (b.y - a.y) * (b.x - a.x);
+        u_lo = std::min(u_lo, u);
+        u_hi = std::max(u_hi, u);
+      }
+      if (u_lo > u_hi) continue;
+      for (long j = long(std::ceil((u_lo + m - u0) / c - 0.5)); u0 + (j + 0.5) * c < u_hi - m; ++j) {
+        if (inside(r, {u0 + (j + 0.5) * c, v})) ++inner_[r];
+      }
+    }
+  }
+}
+
+bool FullLightCount::inside(size_t r, const glm::dvec2& q) const {
+  // Inside a convex outline by the margin: on the same side of every edge, that far in.
+  const auto& o = outlines_[r];
+  const double m = kInnerMargin * plane_.cellSize();
+  double sign = 0;
+  for (size_t e = 0; e < o.size(); ++e) {
+    const glm::dvec2 d = o[(e + 1) % o.size()] - o[e];
+    const double len = glm::length(d);
+    if (len <= 0) continue;
+    const double side = (d.x * (q.y - o[e].y) - d.y * (q.x - o[e].x)) / len;
+    if (sign == 0) sign = side > 0 ? 1 : -1;
+    if (side * sign < m) return false;
+  }
+  return true;
+}
+
+void FullLightCount::seen(size_t r, int tile, int cell, bool lit) {
+  if (dark_[r] || inner_[r] == 0) return;
+  if (!inside(r, plane_.cellCentre(tile, cell))) return;
+  if (lit) {
+    ++lit_inner_[r];
+  } else {
+    dark_[r] = 1;
+  }
+}
+
 }  // namespace dayflux

@@ -36,6 +36,8 @@ class ProjectionPlane {
   }
   // Tile and cell (row-major from the bottom) holding plane coordinates (u, v); false if none.
   bool cellAt(double u, double v, int& tile, int& cell) const;
+  // Plane coordinates of the centre of cell `cell` of tile `tile`.
+  glm::dvec2 cellCentre(int tile, int cell) const;
 
  private:
   glm::dvec3 origin_, right_, up_, forward_;
@@ -43,6 +45,27 @@ class ProjectionPlane {
   double u_lo_ = 0, v_lo_ = 0;
   int tiles_x_ = 1, tiles_y_ = 1, max_tile_ = 1, cols_ = 1, rows_ = 1;
   std::vector<ProjectionTile> tiles_;
+};
+
+// Whether each receiver is in full light: every cell whose centre lies inside its projected
+// outline (by more than a sixty-fourth of a cell, so the rasteriser's edge rule cannot matter)
+// must show it lit. A few probe rays missed an occluder between them: a blind's slats, a
+// mullion's shadow. Cells are counted tile by tile as they are read.
+class FullLightCount {
+ public:
+  // `outlines`: per receiver, its corners (3 or 4, in order) projected onto the plane.
+  FullLightCount(const ProjectionPlane& plane, std::vector<std::vector<glm::dvec2>> outlines);
+  // Cell `cell` of tile `tile` shows receiver r, lit or not.
+  void seen(size_t r, int tile, int cell, bool lit);
+  // Every inner cell of receiver r was seen lit (and it has some).
+  bool full(size_t r) const { return inner_[r] > 0 && lit_inner_[r] == inner_[r]; }
+
+ private:
+  bool inside(size_t r, const glm::dvec2& q) const;
+  const ProjectionPlane& plane_;
+  std::vector<std::vector<glm::dvec2>> outlines_;
+  std::vector<uint32_t> inner_, lit_inner_;
+  std::vector<uint8_t> dark_;
 };
 
 }  // namespace dayflux

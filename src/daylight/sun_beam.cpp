@@ -25,20 +25,27 @@ std::vector<glm::dvec3> beamPoints(const Mesh& mesh, const std::vector<glm::dvec
   return points;
 }
 
-// Probe points of an element: its centre and points 95 % of the way to each corner.
-int probesOf(const Mesh& mesh, const Element& e, glm::dvec3 out[5]) {
-  out[0] = e.centroid;
-  for (int k = 0; k < e.corners; ++k) out[1 + k] = e.centroid + 0.95 * (mesh.corner(e, k) - e.centroid);
-  return 1 + e.corners;
-}
 }  // namespace
+
+double beamCellSize(const Mesh& mesh, const ProjectionOptions& options) {
+  // A twentieth of an element; finer where the room holds something thinner than three such
+  // cells (a mullion, a glazing bar, a blind's slat), so its shadow is drawn at all and its
+  // width to within a sixth, down to a quarter of the usual cell.
+  const double usual = mesh.element_size / (2 * options.cells_per_element);
+  double thinnest = 1e300;
+  for (const Patch& p : mesh.patches) {
+    if (mesh.elements[p.first_element].role == Role::Interior) thinnest = std::min(thinnest, leastWidth(p));
+  }
+  return std::min(usual, std::max(thinnest / 3, usual / 4));
+}
 
 SunBeam::SunBeam(ItemScene& items, TransitionOptics& optics, const glm::dvec3& to_sun,
                  double normal_illuminance, const std::vector<glm::dvec3>& points,
                  const ProjectionOptions& options, RoleMask receiver_roles)
     : to_sun_(glm::normalize(to_sun)), normal_illuminance_(normal_illuminance) {
   const Mesh& mesh = items.mesh();
-  const double cell = mesh.element_size / (2 * options.cells_per_element);
+  cell_ = beamCellSize(mesh, options);
+  const double cell = cell_;
   const ProjectionPlane plane(-to_sun_, items.boundsLow(), items.boundsHigh(),
                               beamPoints(mesh, points), cell, options.max_tile);
   auto depthOf = [&](uint32_t id, const glm::dvec3& q) {
@@ -60,7 +67,8 @@ SunBeam::SunBeam(ItemScene& items, TransitionOptics& optics, const glm::dvec3& t
     return true;
   };
 
-  // Receivers and their probes; each probe (and each point) is settled by the tile it falls in.
+  // Receivers, their outlines on the plane and the probe at each one's centre (settled by the
+  // tile it falls in, as each point is).
   std::vector<int> receiver_index(mesh.elements.size(), -1);
   struct Probe {
     uint32_t receiver;
@@ -68,22 +76,25 @@ SunBeam::SunBeam(ItemScene& items, TransitionOptics& optics, const glm::dvec3& t
     int tile, cell;
   };
   std::vector<Probe> probes;
+  std::vector<std::vector<glm::dvec2>> outlines;
   for (uint32_t j = 0; j < mesh.elements.size(); ++j) {
     const Element& e = mesh.elements[j];
     if (!((receiver_roles >> uint32_t(e.role)) & 1u) || glm::dot(e.normal, to_sun_) <= 0) continue;
     receiver_index[j] = int(receivers_.size());
-    glm::dvec3 pts[5];
-    const int n = probesOf(mesh, e, pts);
-    for (int k = 0; k < n; ++k) {
-      Probe p{uint32_t(receivers_.size()), plane.project(pts[k]), -1, -1};
-      plane.cellAt(p.q.x, p.q.y, p.tile, p.cell);
-      probes.push_back(p);
+    Probe p{uint32_t(receivers_.size()), plane.project(e.centroid), -1, -1};
+    plane.cellAt(p.q.x, p.q.y, p.tile, p.cell);
+    probes.push_back(p);
+    outlines.emplace_back();
+    for (int k = 0; k < e.corners; ++k) {
+      const glm::dvec3 q = plane.project(mesh.corner(e, k));
+      outlines.back().push_back({q.x, q.y});
     }
     receivers_.push_back(j);
   }
+  FullLightCount full(plane, std::move(outlines));
   element_flux_.assign(receivers_.size(), glm::dvec3(0));
   std::vector<glm::dvec3> cell_flux(receivers_.size(), glm::dvec3(0));
-  std::vector<uint8_t> probe_lit(probes.size(), 0);
+  std::vector<uint8_t> centre_lit(receivers_.size(), 0);
   std::vector<glm::dvec3> centre_t(receivers_.size(), glm::dvec3(0));
   struct PointProbe {
     PointKey key;
@@ -117,25 +128,24 @@ SunBeam::SunBeam(ItemScene& items, TransitionOptics& optics, const glm::dvec3& t
         const size_t idx = size_t(r) * tile.width + c;
         const uint32_t id = b[idx];
         if (!items.isElement(id) || receiver_index[id - 1] < 0) continue;
+        const size_t rec = size_t(receiver_index[id - 1]);
         const glm::dvec3 q(tile.u0 + (c + 0.5) * cell, tile.v0 + (r + 0.5) * cell, 0);
         glm::dvec3 t;
-        if (through(a[idx], q, depthOf(id, q), t)) cell_flux[size_t(receiver_index[id - 1])] += beam_flux * t;
+        const bool lit = through(a[idx], q, depthOf(id, q), t);
+        if (lit) cell_flux[rec] += beam_flux * t;
+        full.seen(rec, int(ti), int(idx), lit);
       }
     }
-    // Probes of receivers falling in this tile.
-    for (size_t k = 0; k < probes.size(); ++k) {
-      const Probe& p = probes[k];
+    // Centre probes of receivers falling in this tile.
+    for (const Probe& p : probes) {
       if (p.tile != int(ti)) continue;
       const uint32_t j = receivers_[p.receiver];
       const uint32_t seen = b[size_t(p.cell)];
       if (seen != 0 && seen != j + 1 && depthOf(seen, p.q) < p.q.z * (1 - 1e-6) - 1e-6) continue;
       glm::dvec3 t;
       if (!through(a[size_t(p.cell)], p.q, p.q.z, t)) continue;
-      probe_lit[k] = 1;
-      if (glm::length(mesh.elements[j].centroid - (plane.origin() + p.q.x * plane.right() +
-                                                    p.q.y * plane.up() + p.q.z * plane.forward())) < 1e-9) {
-        centre_t[p.receiver] = t;
-      }
+      centre_lit[p.receiver] = 1;
+      centre_t[p.receiver] = t;
     }
     // Sensor points in this tile.
     for (const PointProbe& pp : point_probes) {
@@ -152,20 +162,14 @@ SunBeam::SunBeam(ItemScene& items, TransitionOptics& optics, const glm::dvec3& t
     }
   }
 
-  // Per element: in full sun (every probe lit) the exact beam on its projected area; too small
-  // for the cells, its centre's ray decides; partly lit, the cells count.
+  // Per element: in full sun (every cell inside its outline lit) the exact beam on its projected
+  // area; too small for the cells, its centre's ray decides; partly lit, the cells count.
   const double threshold = options.hybrid.enabled ? options.hybrid.threshold_cells : 0;
-  size_t k = 0;
   for (size_t r = 0; r < receivers_.size(); ++r) {
     const Element& e = mesh.elements[receivers_[r]];
-    const int n = 1 + e.corners;
-    bool all = true;
-    for (int i = 0; i < n; ++i) all = all && probe_lit[k + size_t(i)];
-    const bool centre = probe_lit[k];
-    k += size_t(n);
     const double projected = e.area * glm::dot(e.normal, to_sun_);
     const bool small = projected < threshold * cell * cell;
-    if (all || (small && centre)) {
+    if ((full.full(r) && centre_lit[r]) || (small && centre_lit[r])) {
       element_flux_[r] = normal_illuminance_ * projected * centre_t[r];
     } else if (!small) {
       element_flux_[r] = cell_flux[r];

@@ -8,7 +8,7 @@
 //
 // The plane is drawn tile by tile and each tile forgotten once read, so memory stays bounded
 // while the cells can be fine (a twentieth of an element): the edge of a sun patch is only
-// as sharp as the cells. Elements in full sun (all probes lit) get the exact beam on their
+// as sharp as the cells. Elements in full sun (every cell inside their outline lit) get the exact beam on their
 // projected area; elements too small for the cells are settled by the ray through their centre.
 #include <unordered_map>
 #include <vector>
@@ -19,6 +19,9 @@
 #include "radiosity/solver.h"
 
 namespace dayflux {
+
+// The sun beam's cell size for this mesh.
+double beamCellSize(const Mesh& mesh, const ProjectionOptions& options);
 
 class SunBeam {
  public:
@@ -41,6 +44,8 @@ class SunBeam {
   // only through a transition surface; `outdoors`: the point may also see the sun directly.
   glm::dvec3 at(const glm::dvec3& p, const glm::dvec3& normal, bool outdoors) const;
   size_t projections() const { return projections_; }
+  // The beam's cells' edge on the plane normal to the sun (m).
+  double cellSize() const { return cell_; }
 
  private:
   struct PointSun {
@@ -59,6 +64,7 @@ class SunBeam {
 
   glm::dvec3 to_sun_;
   double normal_illuminance_;
+  double cell_ = 0;
   size_t projections_ = 0;
   std::vector<uint32_t> receivers_;       // interior elements facing the sun
   std::vector<glm::dvec3> element_flux_;  // per receiver

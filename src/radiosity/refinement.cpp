@@ -10,21 +10,15 @@ constexpr int kTile = 16;          // coarse cells along a tile's edge
 constexpr double kThinCells = 8;   // narrower than this in view (coarse cells) ...
 constexpr double kThinMetres = 0.15;  // ... and in fact: a bar, a slat, a mullion, a glazing bar
 
-// The least width of a convex polygon: its extent across the direction of one of its edges.
-template <class V>
-double leastWidth(const V* p, int m, const glm::dvec3& normal) {
+// The least width of a convex polygon in face coordinates: its extent across the direction
+// of one of its edges.
+double leastWidth(const glm::dvec2* p, int m) {
   double least = 1e300;
   for (int e = 0; e < m; ++e) {
-    const V d = p[(e + 1) % m] - p[e];
+    const glm::dvec2 d = p[(e + 1) % m] - p[e];
     const double len = glm::length(d);
     if (len <= 0) continue;
-    V across;
-    if constexpr (sizeof(V) == sizeof(glm::dvec2)) {
-      across = V(-d.y / len, d.x / len);
-      (void)normal;
-    } else {
-      across = glm::cross(normal, d / len);
-    }
+    const glm::dvec2 across(-d.y / len, d.x / len);
     double lo = 1e300, hi = -1e300;
     for (int k = 0; k < m; ++k) {
       const double x = glm::dot(across, p[k] - p[e]);
@@ -128,7 +122,7 @@ void refineOverTransitions(ItemScene& scene, const HemicubeLayout& layout, const
   };
   for (const Patch& patch : mesh.patches) {
     if (isTransition(mesh.elements[patch.first_element].role)) continue;
-    if (leastWidth(patch.corner, patch.quad ? 4 : 3, patch.normal) > kThinMetres) continue;
+    if (leastWidth(patch) > kThinMetres) continue;
     const Outline p = localOutline(patch, eye, frame);
     for (const WindowView& w : windows) {
       if (!inFront(p, w)) continue;
@@ -136,7 +130,7 @@ void refineOverTransitions(ItemScene& scene, const HemicubeLayout& layout, const
         if (!w.on_face[f]) continue;
         glm::dvec2 uv[5];
         const int m = layout.projectOntoFace(f, p.local, p.corners, uv);
-        if (m == 0 || leastWidth(uv, m, glm::dvec3(0)) > kThinCells * grow) continue;
+        if (m == 0 || leastWidth(uv, m) > kThinCells * grow) continue;
         const glm::dvec4 box = w.bounds[f] + glm::dvec4(-grow, -grow, grow, grow);
         for (int e = 0; e < m; ++e) {
           // The edge clipped to the window's bounds (Liang-Barsky), walked in half tiles.

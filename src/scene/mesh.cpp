@@ -450,4 +450,23 @@ std::vector<glm::dvec3> interpolateToVertices(const Mesh& mesh,
   return sum;
 }
 
+double leastWidth(const Patch& patch) {
+  const int m = patch.quad ? 4 : 3;
+  double least = 1e300;
+  for (int e = 0; e < m; ++e) {
+    const glm::dvec3 d = patch.corner[(e + 1) % m] - patch.corner[e];
+    const double len = glm::length(d);
+    if (len <= 0) continue;
+    const glm::dvec3 across = glm::cross(patch.normal, d / len);
+    double lo = 1e300, hi = -1e300;
+    for (int k = 0; k < m; ++k) {
+      const double x = glm::dot(across, patch.corner[k] - patch.corner[e]);
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+    }
+    least = std::min(least, hi - lo);
+  }
+  return least;
+}
+
 }  // namespace dayflux

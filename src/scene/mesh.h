@@ -60,6 +60,10 @@ struct Patch {
   uint32_t table = 0;
 };
 
+// The patch's least width: its extent across the direction of one of its edges. A bar, a slat
+// or a mullion is thin however long it is.
+double leastWidth(const Patch& patch);
+
 struct Mesh {
   std::vector<glm::dvec3> vertices;      // display vertices
   std::vector<glm::dvec3> vertex_normals;

@@ -16,6 +16,8 @@
 
 #include "analytic.h"
 #include "daylight/pipeline.h"
+#include "daylight/sun_beam.h"
+#include "radiosity/item_scene.h"
 #include "gl_fixture.h"
 #include "scene_builder.h"
 
@@ -274,4 +276,74 @@ TEST_CASE("thin occluders: grilles, louvres and a blind in front of an opening, 
 
 TEST_CASE("thin occluders: the same with the exact-view shortcut off (the hemicube alone)") {
   checkGrilles(false);
+}
+
+namespace {
+
+// The sun due north (the opening faces north), 30 degrees up: every ray through the opening
+// reaches the floor, at z = y / tan(30) for a ray through height y of the opening.
+constexpr double kSunAltitude = 30;
+
+// The bands of the floor that the bars' shadows cross, as rectangles [x0,x1] x [z0,z1].
+std::vector<glm::dvec4> floorShadows(const Grille& g) {
+  const double t = std::tan(kSunAltitude * 3.14159265358979323846 / 180);
+  std::vector<glm::dvec4> bands;
+  for (const Bar& b : g.bars) {
+    glm::dvec2 e[2];
+    barEdges(b, e);
+    if (b.vertical) {
+      bands.push_back({std::min(e[0].x, e[1].x), kY0 / t, std::max(e[0].x, e[1].x), kY1 / t});
+    } else {
+      // A slat's edge at height y, depth z shades the ray that crossed the opening at y + z t.
+      const double s0 = e[0].x + e[0].y * t, s1 = e[1].x + e[1].y * t;
+      bands.push_back({kX0, std::min(s0, s1) / t, kX1, std::max(s0, s1) / t});
+    }
+  }
+  return bands;
+}
+
+}  // namespace
+
+TEST_CASE("thin occluders: no floor element the sun reaches past a blind or a grille is credited in full sun") {
+  const double normal_lux = 80000;
+  const double a = kSunAltitude * 3.14159265358979323846 / 180;
+  const glm::dvec3 to_sun(0, std::sin(a), -std::cos(a));
+  for (const Grille& g : grilles()) {
+    CAPTURE(g.name);
+    const Scene scene = grilleRoom(g);
+    MeshOptions mo;
+    mo.element_size = 0.25;
+    const Mesh mesh = buildMesh(scene, mo);
+    ItemScene items(test::testContext(), scene, mesh);
+    TransitionOptics optics(scene, FresnelModel::Exact);
+    const SunBeam beam(items, optics, to_sun, normal_lux, {}, ProjectionOptions{},
+                       roleBit(Role::Interior));
+    const auto shadows = floorShadows(g);
+    size_t crossed = 0, credited_in_full = 0;
+    beam.forEachFlux([&](uint32_t j, const glm::dvec3& flux) {
+      const Element& e = mesh.elements[j];
+      if (std::abs(e.centroid.y) > 1e-9) return;
+      glm::dvec2 lo(1e300), hi(-1e300);
+      for (int k = 0; k < e.corners; ++k) {
+        const glm::dvec3 c = mesh.corner(e, k);
+        lo = glm::min(lo, glm::dvec2(c.x, c.z));
+        hi = glm::max(hi, glm::dvec2(c.x, c.z));
+      }
+      // Shaded: a shadow covers at least one of the beam's cells' widths of it (the cells are
+      // square on the plane normal to the sun; on the floor they are 1 / sin(altitude) long).
+      const double wx = beam.cellSize(), wz = beam.cellSize() / std::sin(a);
+      bool shaded = false;
+      for (const auto& s : shadows) {
+        shaded = shaded || (std::min(s.z, hi.x) - std::max(s.x, lo.x) >= wx &&
+                            std::min(s.w, hi.y) - std::max(s.y, lo.y) >= wz);
+      }
+      if (!shaded) return;
+      ++crossed;
+      const double full = normal_lux * e.area * glm::dot(e.normal, to_sun);
+      if (photopic(flux) >= full * (1 - 1e-9)) ++credited_in_full;
+    });
+    CAPTURE(crossed);
+    CHECK(crossed > 0);
+    CHECK(credited_in_full == 0);
+  }
 }
