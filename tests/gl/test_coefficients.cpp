@@ -44,7 +44,7 @@ SolveRequest settings() {
 
 }  // namespace
 
-TEST_CASE("coefficients: an unobstructed upward sensor's coefficients sum to pi (VALIDATION 8.4)") {
+TEST_CASE("coefficients: an unobstructed upward sensor's coefficient for each patch is its cosine-weighted solid angle (VALIDATION 8.4)") {
   const std::vector<Sensor> sensors{{{40, 25, 40}, {0, 1, 0}}};  // far above and beside the room
   annual::CoefficientRequest q;
   q.solve = settings();
@@ -56,9 +56,13 @@ TEST_CASE("coefficients: an unobstructed upward sensor's coefficients sum to pi 
     double sum = 0, worst = 0;
     for (size_t p = 0; p < c.patches.size(); ++p) {
       sum += c.sky[p];
-      // Each patch gives its cosine-weighted solid angle; the cells' quantisation of the
-      // patches' outlines allows a little per patch, nothing in the sum.
-      worst = std::max(worst, std::abs(c.sky[p] / c.patches[p].solid_angle_cos - 1));
+      // Each patch gives its cosine-weighted solid angle, written here from the patch's bounds
+      // (the integral of sin h cos h dh dphi); the cells' quantisation of the patches' outlines
+      // allows a little per patch, nothing in the sum, which is the hemisphere's pi.
+      const auto& q = c.patches[p];
+      const double closed = 0.5 * (q.azimuth_hi - q.azimuth_lo) *
+                            (std::pow(std::sin(q.altitude_hi), 2) - std::pow(std::sin(q.altitude_lo), 2));
+      worst = std::max(worst, std::abs(c.sky[p] / closed - 1));
     }
     CHECK(sum == doctest::Approx(kPiValue).epsilon(0.005).scale(0));
     CHECK(worst < 0.1);

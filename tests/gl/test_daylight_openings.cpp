@@ -16,7 +16,7 @@ namespace {
 
 enum class Sky { Uniform, Overcast };
 
-SolveRequest daylightRequest(Sky sky) {
+SolveRequest daylightRequest(Sky sky, bool exact_view) {
   SolveRequest r;
   r.scene_path = "<test>";
   r.daylight.sky = sky == Sky::Uniform ? "uniform" : "cie-overcast";
@@ -24,6 +24,7 @@ SolveRequest daylightRequest(Sky sky) {
   r.daylight.diffuse_horizontal_lux = 10000;
   r.daylight.ground_reflectance = 0;
   r.mesh.element_size = 0.25;
+  r.sensor_exact = exact_view;
   r.backend = test::testBackend();
   return r;
 }
@@ -82,9 +83,18 @@ Scene roofRoom(double ceiling, bool glass) {
   return sb.build();
 }
 
-std::vector<double> solveSensors(const Scene& scene, Sky sky, const std::vector<Sensor>& sensors) {
+// Every case is solved twice: with sensors crediting elements in full view with their exact form
+// factors, and with the hemicube's cells and the hybrid step's rays alone, so the hemicube
+// itself is what is checked. The sensors stand off the axis of every opening by a few
+// millimetres: centred under it, the opening's opposite edges would fall at the same place in
+// their cells and their quantisation would add up instead of averaging out.
+constexpr bool kExactModes[] = {true, false};
+const glm::dvec3 kOffAxis(0.0073, 0, -0.0041);
+
+std::vector<double> solveSensors(const Scene& scene, Sky sky, const std::vector<Sensor>& sensors,
+                                 bool exact_view) {
   Progress quiet(true);
-  const SolveResult r = solveScene(scene, daylightRequest(sky), quiet, sensors);
+  const SolveResult r = solveScene(scene, daylightRequest(sky, exact_view), quiet, sensors);
   std::vector<double> sc;
   for (const auto& reading : r.readings) sc.push_back(reading.illuminance / 10000);
   return sc;
@@ -101,22 +111,38 @@ TEST_CASE("daylight: sky component under a 1 x 1 m roof opening (VALIDATION 5.2)
   for (const Row& row : rows) {
     CAPTURE(row.h);
     const Scene scene = roofRoom(1 + row.h, false);
-    const std::vector<Sensor> s{{{0, 1, 0}, {0, 1, 0}}};
-    CHECK(100 * solveSensors(scene, Sky::Uniform, s)[0] == doctest::Approx(row.uniform).epsilon(0.02).scale(0));
-    CHECK(100 * solveSensors(scene, Sky::Overcast, s)[0] == doctest::Approx(row.overcast).epsilon(0.02).scale(0));
+    const glm::dvec3 o(-0.5, 1 + row.h, -0.5), u(1, 0, 0), v(0, 0, 1), up(0, 1, 0);
+    // The reference at the centre is the published value; a few millimetres off it, the same
+    // quadrature gives the value the sensor is checked against.
+    CHECK(100 * skyComponent(Sky::Uniform, {0, 1, 0}, up, o, u, v, noLoss) ==
+          doctest::Approx(row.uniform).epsilon(2e-4).scale(0));
+    CHECK(100 * skyComponent(Sky::Overcast, {0, 1, 0}, up, o, u, v, noLoss) ==
+          doctest::Approx(row.overcast).epsilon(2e-4).scale(0));
+    const glm::dvec3 p = glm::dvec3(0, 1, 0) + kOffAxis;
+    const std::vector<Sensor> s{{p, up}};
+    for (bool exact : kExactModes) {
+      CAPTURE(exact);
+      for (Sky sky : {Sky::Uniform, Sky::Overcast}) {
+        CHECK(solveSensors(scene, sky, s, exact)[0] ==
+              doctest::Approx(skyComponent(sky, p, up, o, u, v, noLoss)).epsilon(0.02).scale(0));
+      }
+    }
   }
 }
 
 TEST_CASE("daylight: sky component off the axis of a roof opening, h = 3 m (VALIDATION 5.2)") {
   const Scene scene = roofRoom(4, false);
   const std::vector<Sensor> s{{{0.5, 1, 0}, {0, 1, 0}}, {{1, 1, 0}, {0, 1, 0}}, {{2, 1, 0}, {0, 1, 0}}};
-  const auto uniform = solveSensors(scene, Sky::Uniform, s);
-  const auto overcast = solveSensors(scene, Sky::Overcast, s);
   const double u_expected[] = {3.2408, 2.7989, 1.6911}, o_expected[] = {4.1085, 3.4668, 1.9358};
-  for (int i = 0; i < 3; ++i) {
-    CAPTURE(i);
-    CHECK(100 * uniform[size_t(i)] == doctest::Approx(u_expected[i]).epsilon(0.02).scale(0));
-    CHECK(100 * overcast[size_t(i)] == doctest::Approx(o_expected[i]).epsilon(0.02).scale(0));
+  for (bool exact : kExactModes) {
+    CAPTURE(exact);
+    const auto uniform = solveSensors(scene, Sky::Uniform, s, exact);
+    const auto overcast = solveSensors(scene, Sky::Overcast, s, exact);
+    for (int i = 0; i < 3; ++i) {
+      CAPTURE(i);
+      CHECK(100 * uniform[size_t(i)] == doctest::Approx(u_expected[i]).epsilon(0.02).scale(0));
+      CHECK(100 * overcast[size_t(i)] == doctest::Approx(o_expected[i]).epsilon(0.02).scale(0));
+    }
   }
 }
 
@@ -138,15 +164,18 @@ TEST_CASE("daylight: glazed roof light, with the pane's angular transmittance") 
     CAPTURE(h);
     const Scene scene = roofRoom(1 + h, true);
     const glm::dvec3 o(-0.5, 1 + h, -0.5), u(1, 0, 0), v(0, 0, 1);
-    const std::vector<Sensor> s{{{0, 1, 0}, {0, 1, 0}}, {{1.2, 1, 0.4}, {0, 1, 0}}};
-    for (Sky sky : {Sky::Uniform, Sky::Overcast}) {
-      const auto sc = solveSensors(scene, sky, s);
-      for (size_t i = 0; i < s.size(); ++i) {
-        CAPTURE(i);
-        const double expected = skyComponent(sky, s[i].position, s[i].direction, o, u, v, transmit);
-        CHECK(sc[i] == doctest::Approx(expected).epsilon(0.02).scale(0));
-        // The glass costs more than its normal transmittance where the view is oblique.
-        CHECK(sc[i] < 0.88 * skyComponent(sky, s[i].position, s[i].direction, o, u, v, noLoss));
+    const std::vector<Sensor> s{{glm::dvec3(0, 1, 0) + kOffAxis, {0, 1, 0}}, {{1.2, 1, 0.4}, {0, 1, 0}}};
+    for (bool exact : kExactModes) {
+      CAPTURE(exact);
+      for (Sky sky : {Sky::Uniform, Sky::Overcast}) {
+        const auto sc = solveSensors(scene, sky, s, exact);
+        for (size_t i = 0; i < s.size(); ++i) {
+          CAPTURE(i);
+          const double expected = skyComponent(sky, s[i].position, s[i].direction, o, u, v, transmit);
+          CHECK(sc[i] == doctest::Approx(expected).epsilon(0.02).scale(0));
+          // The glass costs more than its normal transmittance where the view is oblique.
+          CHECK(sc[i] < 0.88 * skyComponent(sky, s[i].position, s[i].direction, o, u, v, noLoss));
+        }
       }
     }
   }
@@ -185,9 +214,22 @@ TEST_CASE("daylight: sky component beside a facade opening (VALIDATION 5.3)") {
     CAPTURE(row.h);
     CAPTURE(row.d);
     const Scene scene = facadeRoom(row.w, row.h, false);
-    const std::vector<Sensor> s{{{0, 1, row.d}, {0, 1, 0}}};
-    CHECK(100 * solveSensors(scene, Sky::Uniform, s)[0] == doctest::Approx(row.uniform).epsilon(0.02).scale(0));
-    CHECK(100 * solveSensors(scene, Sky::Overcast, s)[0] == doctest::Approx(row.overcast).epsilon(0.02).scale(0));
+    const glm::dvec3 o(-row.w / 2, 1, 0), u(row.w, 0, 0), v(0, row.h, 0), up(0, 1, 0);
+    // The published value at the sill's centre line; the sensor stands a few millimetres off it
+    // (and just below the sill, so the opening stays wholly above its horizon).
+    CHECK(100 * skyComponent(Sky::Uniform, {0, 1, row.d}, up, o, u, v, noLoss) ==
+          doctest::Approx(row.uniform).epsilon(2e-4).scale(0));
+    CHECK(100 * skyComponent(Sky::Overcast, {0, 1, row.d}, up, o, u, v, noLoss) ==
+          doctest::Approx(row.overcast).epsilon(2e-4).scale(0));
+    const glm::dvec3 p(0.0073, 1 - 0.0041, row.d + 0.0029);
+    const std::vector<Sensor> s{{p, up}};
+    for (bool exact : kExactModes) {
+      CAPTURE(exact);
+      for (Sky sky : {Sky::Uniform, Sky::Overcast}) {
+        CHECK(solveSensors(scene, sky, s, exact)[0] ==
+              doctest::Approx(skyComponent(sky, p, up, o, u, v, noLoss)).epsilon(0.02).scale(0));
+      }
+    }
   }
 }
 
@@ -198,15 +240,18 @@ TEST_CASE("daylight: glazed facade window, with the pane's angular transmittance
   const GlazingTransmittance t(g);
   const Scene scene = facadeRoom(2, 1.5, true);
   const glm::dvec3 o(-1, 1, 0), u(2, 0, 0), v(0, 1.5, 0);
-  const std::vector<Sensor> s{{{0, 1, 1}, {0, 1, 0}}, {{0.8, 0.85, 2.5}, {0, 1, 0}},
-                              {{0, 1.5, 3}, {0, 0, -1}}};
-  for (Sky sky : {Sky::Uniform, Sky::Overcast}) {
-    const auto sc = solveSensors(scene, sky, s);
-    for (size_t i = 0; i < s.size(); ++i) {
-      CAPTURE(i);
-      const double expected = skyComponent(sky, s[i].position, s[i].direction, o, u, v,
-                                           [&](double c) { return t(c); });
-      CHECK(sc[i] == doctest::Approx(expected).epsilon(0.02).scale(0));
+  const std::vector<Sensor> s{{{0.0073, 0.9959, 1.0029}, {0, 1, 0}}, {{0.8, 0.85, 2.5}, {0, 1, 0}},
+                              {{0.0073, 1.5041, 3}, {0, 0, -1}}};
+  for (bool exact : kExactModes) {
+    CAPTURE(exact);
+    for (Sky sky : {Sky::Uniform, Sky::Overcast}) {
+      const auto sc = solveSensors(scene, sky, s, exact);
+      for (size_t i = 0; i < s.size(); ++i) {
+        CAPTURE(i);
+        const double expected = skyComponent(sky, s[i].position, s[i].direction, o, u, v,
+                                             [&](double c) { return t(c); });
+        CHECK(sc[i] == doctest::Approx(expected).epsilon(0.02).scale(0));
+      }
     }
   }
 }

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <map>
 
+#include "analytic.h"
 #include "gl_fixture.h"
+#include "radiosity/sensors.h"
 #include "radiosity/solver.h"
 #include "scene/mesh.h"
 #include "scene_builder.h"
@@ -31,6 +33,20 @@ struct Setup {
   double pointToSurface(const glm::dvec3& eye, const glm::dvec3& n, uint32_t surface) {
     double f = 0;
     for (const auto& s : solver->formFactorsFrom(eye, Frame::fromNormal(n))) {
+      if (mesh.elements[s.element].surface == surface) f += s.value.x;
+    }
+    return f;
+  }
+  // The same as a sensor measures it without the exact credit for elements in full view: the
+  // hemicube's cells and the hybrid step's rays.
+  double measured(const glm::dvec3& eye, const glm::dvec3& n, uint32_t surface) {
+    const HemicubeLayout layout(SolverOptions{}.hemicube);
+    HemicubeIntegrator integrator(layout, *items, measuringOptions(HybridOptions{}, false));
+    std::vector<uint32_t> ids;
+    const Frame frame = Frame::fromNormal(n);
+    items->renderHemicube(layout, eye, frame, sensorDrawSet(), ids);
+    double f = 0;
+    for (const auto& s : integrator.integrate(ids, eye, frame, kAllRoles, nullptr)) {
       if (mesh.elements[s.element].surface == surface) f += s.value.x;
     }
     return f;
@@ -107,7 +123,16 @@ TEST_CASE("hemicube: differential element to a parallel rectangle through its co
     sb.rectangle({0, k.c, 0}, {k.a, 0, 0}, {0, 0, k.b}, m);  // faces down
     sb.rectangle({-1, -0.01, -1}, {0, 0, 0.5}, {0.5, 0, 0}, m);  // somewhere to stand
     Setup s(sb.build(), 0.1);
-    CHECK(s.pointToSurface({0, 0, 0}, {0, 1, 0}, 0) == doctest::Approx(k.expected).epsilon(0.005).scale(0));
+    const std::vector<glm::dvec3> rect{{0, k.c, 0}, {k.a, k.c, 0}, {k.a, k.c, k.b}, {0, k.c, k.b}};
+    // The closed form at the corner, by the contour integral, to the table's six decimals (a
+    // check of the check) ...
+    CHECK(test::pointToPolygon({0, 0, 0}, {0, 1, 0}, rect) == doctest::Approx(k.expected).epsilon(5e-7));
+    // ... and the hemicube a few millimetres off the corner (the corner itself would sit on the
+    // boundary of four cells), shooting and measuring without the exact credit.
+    const glm::dvec3 eye(0.0037, 0, 0.0061);
+    const double expected = test::pointToPolygon(eye, {0, 1, 0}, rect);
+    CHECK(s.pointToSurface(eye, {0, 1, 0}, 0) == doctest::Approx(expected).epsilon(0.005).scale(0));
+    CHECK(s.measured(eye, {0, 1, 0}, 0) == doctest::Approx(expected).epsilon(0.005).scale(0));
   }
 }
 
@@ -125,15 +150,23 @@ TEST_CASE("hemicube: differential element to a perpendicular rectangle") {
     // Wall in the plane z = -d facing +z, spanning x in [0, w], y in [0, h].
     sb.rectangle({0, 0, -k.d}, {k.w, 0, 0}, {0, k.h, 0}, m);
     Setup s(sb.build(), 0.1);
-    CHECK(s.pointToSurface({0, 0, 0}, {0, 1, 0}, 0) == doctest::Approx(k.expected).epsilon(0.005).scale(0));
+    const std::vector<glm::dvec3> rect{{0, 0, -k.d}, {k.w, 0, -k.d}, {k.w, k.h, -k.d}, {0, k.h, -k.d}};
+    CHECK(test::pointToPolygon({0, 0, 0}, {0, 1, 0}, rect) == doctest::Approx(k.expected).epsilon(5e-7));
+    // Off the wall's corner edge by a few millimetres, and just above the wall's lower edge's
+    // plane, so the wall stays above the element's horizon.
+    const glm::dvec3 eye(0.0037, -0.0023, 0.0061);
+    const double expected = test::pointToPolygon(eye, {0, 1, 0}, rect);
+    CHECK(s.pointToSurface(eye, {0, 1, 0}, 0) == doctest::Approx(expected).epsilon(0.005).scale(0));
+    CHECK(s.measured(eye, {0, 1, 0}, 0) == doctest::Approx(expected).epsilon(0.005).scale(0));
   }
 }
 
-TEST_CASE("hemicube: the rows of a closed cube sum to one") {
+TEST_CASE("hemicube: in a closed cube every cell sees a face, and face to face is Hottel's") {
   test::SceneBuilder sb;
   sb.boxInside({0, 0, 0}, {1, 1, 1}, sb.material(glm::dvec3(0.5)));
   Setup s(sb.build(), 1.0 / 8);
-  // Every element's row, and each face to the rest (4 F_adjacent + F_opposite = 1).
+  // Every element's row covers its whole view (no cell lost to a gap or a back face), and the
+  // face-to-face form factors are the closed forms 0.199825 (opposite) and 0.200044 (adjacent).
   double worst = 0;
   for (const auto& e : s.mesh.elements) {
     double row = 0;

@@ -184,39 +184,31 @@ struct Comparison {
   double mean_abs = 0, max_abs = 0, max_rel_se = 0;
 };
 
-Comparison compare(const Room& room, mc::SkyModel sky, double solver_tolerance) {
-  const bool uniform = sky == mc::SkyModel::Uniform;
-  std::vector<Sensor> sensors;
-  for (const dvec3& p : room.sensors) sensors.push_back({p, {0, 1, 0}});
+struct Comparisons {
+  Comparison exact_view, hemicube_only;  // sensors with and without the exact credit
+};
 
-  auto t0 = std::chrono::steady_clock::now();
+SolveResult solveRoom(const Room& room, mc::SkyModel sky, double solver_tolerance,
+                      bool exact_view, const std::vector<Sensor>& sensors) {
   SolveRequest r;
   r.scene_path = "<mc comparison>";
-  r.daylight.sky = uniform ? "uniform" : "cie-overcast";
+  r.daylight.sky = sky == mc::SkyModel::Uniform ? "uniform" : "cie-overcast";
   r.daylight.sky_given = true;
   r.daylight.diffuse_horizontal_lux = kHorizontalLux;
   r.daylight.ground_reflectance = kGroundReflectance;
   r.mesh.element_size = 0.25;
   r.solver.tolerance = solver_tolerance;
+  r.sensor_exact = exact_view;
   r.backend = test::testBackend();
   Progress quiet(true);
-  const SolveResult result = solveScene(radiosityScene(room), r, quiet, sensors);
-  const double radiosity_s = seconds(t0);
+  SolveResult result = solveScene(radiosityScene(room), r, quiet, sensors);
   test::checkEscapeIsThroughTransitions(result, r, room.name.c_str());
+  return result;
+}
 
-  t0 = std::chrono::steady_clock::now();
-  const mc::Pane pane(room.normal_transmittance > 0 ? room.normal_transmittance : 0.8, room.ior);
-  const mc::Scene scene = tracerScene(room, pane);
-  const mc::Outside outside{sky, kHorizontalLux, kGroundReflectance};
-  std::vector<mc::Estimate> traced;
-  for (size_t i = 0; i < room.sensors.size(); ++i) {
-    traced.push_back(traceSensor(scene, outside, room.sensors[i], 1000 * (uniform ? 1 : 2) + i));
-  }
-  const double tracer_s = seconds(t0);
-
-  std::printf("\nmc: %s room, %s sky (radiosity %.1f s, %.1f %% unshot; tracer %.1f s)\n",
-              room.name.c_str(), uniform ? "uniform" : "CIE overcast", radiosity_s,
-              100 * result.interior.unshot / std::max(result.interior.injected, 1e-300), tracer_s);
+Comparison against(const SolveResult& result, const std::vector<mc::Estimate>& traced,
+                   const Room& room, const char* label) {
+  std::printf("mc:   %s\n", label);
   std::printf("mc:   sensor (x, z)    radiosity lx   tracer lx     SE lx   SE %%    diff %%\n");
   Comparison c;
   REQUIRE(result.readings.size() == room.sensors.size());
@@ -237,14 +229,43 @@ Comparison compare(const Room& room, mc::SkyModel sky, double solver_tolerance) 
   return c;
 }
 
+Comparisons compare(const Room& room, mc::SkyModel sky, double solver_tolerance) {
+  const bool uniform = sky == mc::SkyModel::Uniform;
+  std::vector<Sensor> sensors;
+  for (const dvec3& p : room.sensors) sensors.push_back({p, {0, 1, 0}});
+
+  auto t0 = std::chrono::steady_clock::now();
+  const SolveResult exact = solveRoom(room, sky, solver_tolerance, true, sensors);
+  const double radiosity_s = seconds(t0);
+  const SolveResult cells = solveRoom(room, sky, solver_tolerance, false, sensors);
+
+  t0 = std::chrono::steady_clock::now();
+  const mc::Pane pane(room.normal_transmittance > 0 ? room.normal_transmittance : 0.8, room.ior);
+  const mc::Scene scene = tracerScene(room, pane);
+  const mc::Outside outside{sky, kHorizontalLux, kGroundReflectance};
+  std::vector<mc::Estimate> traced;
+  for (size_t i = 0; i < room.sensors.size(); ++i) {
+    traced.push_back(traceSensor(scene, outside, room.sensors[i], 1000 * (uniform ? 1 : 2) + i));
+  }
+  const double tracer_s = seconds(t0);
+
+  std::printf("\nmc: %s room, %s sky (radiosity %.1f s, %.1f %% unshot; tracer %.1f s)\n",
+              room.name.c_str(), uniform ? "uniform" : "CIE overcast", radiosity_s,
+              100 * exact.interior.unshot / std::max(exact.interior.injected, 1e-300), tracer_s);
+  return {against(exact, traced, room, "sensors with the exact credit for elements in full view"),
+          against(cells, traced, room, "sensors from the hemicube's cells and rays alone")};
+}
+
 void checkRoom(const Room& room) {
   for (mc::SkyModel sky : {mc::SkyModel::Uniform, mc::SkyModel::CieOvercast}) {
     CAPTURE(room.name);
     CAPTURE(sky == mc::SkyModel::Uniform ? "uniform" : "cie-overcast");
-    const Comparison c = compare(room, sky, 0.01);
-    CHECK(c.max_rel_se < 0.01);
-    CHECK(c.mean_abs <= 0.02);
-    CHECK(c.max_abs <= 0.05);
+    const Comparisons both = compare(room, sky, 0.01);
+    for (const Comparison& c : {both.exact_view, both.hemicube_only}) {
+      CHECK(c.max_rel_se < 0.01);
+      CHECK(c.mean_abs <= 0.02);
+      CHECK(c.max_abs <= 0.05);
+    }
   }
 }
 

@@ -155,7 +155,7 @@ void setDate(sky::DaylightSpec& spec, int day_of_year) {
   spec.day = d;
 }
 
-SolveRequest perezRequest(const SkyCase& s, double sun_azimuth) {
+SolveRequest perezRequest(const SkyCase& s, double sun_azimuth, bool exact_view) {
   SolveRequest r;
   r.scene_path = "<perez test>";
   r.daylight.sky = "perez";
@@ -169,6 +169,12 @@ SolveRequest perezRequest(const SkyCase& s, double sun_azimuth) {
   // A black ground: what is seen below the horizon is then nothing, as in the reference.
   r.daylight.ground_reflectance = 0;
   r.mesh.element_size = 0.25;
+  // Without the exact credit the reading is the hemicube's own, whose outline quantisation (half
+  // a cell at each edge of the opening, up to 1.5 % here at the default 256) is above this
+  // comparison's 1 % bound: those runs use 512 cells. Sensors centred on an opening's axis stand
+  // a few millimetres off it, so its opposite edges do not quantise alike.
+  r.sensor_exact = exact_view;
+  if (!exact_view) r.sensor_hemicube = 512;
   r.backend = test::testBackend();
   return r;
 }
@@ -237,14 +243,28 @@ struct Row {
   bool sun_seen = false;
 };
 
-// Solves the scene once and compares every sensor; returns the rows for the report.
+// Solves the scene and compares every sensor, with the sensors' exact credit for elements in
+// full view and without it (the hemicube's cells and rays alone); returns the rows of the
+// former for the report.
+std::vector<Row> compareOnce(const Scene& scene, const Opening& w, const SkyCase& s,
+                             double sun_azimuth, const std::string& sun_label,
+                             const std::vector<Sensor>& sensors, bool glazed, bool exact_view);
+
 std::vector<Row> compare(const Scene& scene, const Opening& w, const SkyCase& s, double sun_azimuth,
                          const std::string& sun_label, const std::vector<Sensor>& sensors,
                          bool glazed = false) {
+  compareOnce(scene, w, s, sun_azimuth, sun_label, sensors, glazed, false);
+  return compareOnce(scene, w, s, sun_azimuth, sun_label, sensors, glazed, true);
+}
+
+std::vector<Row> compareOnce(const Scene& scene, const Opening& w, const SkyCase& s,
+                             double sun_azimuth, const std::string& sun_label,
+                             const std::vector<Sensor>& sensors, bool glazed, bool exact_view) {
+  CAPTURE(exact_view);
   const RefSky sky = refSky(s, sun_azimuth);
   REQUIRE(sky.model.bin == s.bin);
   Progress quiet(true);
-  const SolveResult r = solveScene(scene, perezRequest(s, sun_azimuth), quiet, sensors);
+  const SolveResult r = solveScene(scene, perezRequest(s, sun_azimuth, exact_view), quiet, sensors);
   REQUIRE(r.readings.size() == sensors.size());
   // The level of the sky and of the sun: the efficacy model, independently implemented.
   CHECK(r.daylight.diffuse_horizontal == doctest::Approx(sky.model.e_vdh).epsilon(1e-9).scale(0));
@@ -301,7 +321,7 @@ std::vector<Sensor> facadeSensors(const glm::dvec3& sun, bool front) {
       {{1.8, 0.85, 5.0}, {0, 1, 0}},
       // Vertical and oblique receivers below the sill: the horizon does not cross the opening
       // as they see it (see the note at the top).
-      {{0, 0.85, 2.5}, {0, 0, -1}},
+      {{0.0073, 0.85, 2.5}, {0, 0, -1}},  // off the opening's axis: see perezRequest
       {{-2.0, 0.85, 1.5}, glm::normalize(glm::dvec3(1, 0, -1))},
       {{2.0, 0.6, 3.0}, glm::normalize(glm::dvec3(-0.5, 0.5, -1))},
   };
@@ -434,7 +454,7 @@ TEST_CASE("perez sky: roof opening, the worked examples' skies, sun in view and 
     const double az = 150;
     const glm::dvec3 sun = sunScene(90 - s.zenith_deg, az);
     std::vector<Sensor> sensors = {
-        {{0, 0.85, 0}, {0, 1, 0}},
+        {{0.0073, 0.85, -0.0041}, {0, 1, 0}},
         {{1.0, 0.85, 0.5}, {0, 1, 0}},
         {{-2.0, 0.85, -1.5}, {0, 1, 0}},
         {{2.5, 0.85, 2.5}, {0, 1, 0}},

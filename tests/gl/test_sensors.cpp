@@ -33,8 +33,9 @@ struct Panel {
     items = std::make_unique<ItemScene>(test::testContext(), scene, mesh);
     for (const auto& e : mesh.elements) exitance.push_back(e.exitance_emitted);
   }
-  double measure(const glm::dvec3& p, const glm::dvec3& n) {
-    SensorMeter meter(*items, 512, HybridOptions{});
+  // `exact_view` off: the hemicube's cells and the hybrid step's rays alone.
+  double measure(const glm::dvec3& p, const glm::dvec3& n, bool exact_view) {
+    SensorMeter meter(*items, 512, HybridOptions{}, exact_view);
     return meter.measure({p, n}, exitance, nullptr).illuminance;
   }
   double expected(const glm::dvec3& p, const glm::dvec3& n) const {
@@ -50,13 +51,19 @@ TEST_CASE("sensor: illuminance under a luminous rectangle matches Lambert's cont
     const char* where;
     glm::dvec3 p;
   };
-  for (const Point& pt : {Point{"under the centre", {0.25, 0.0, 0.15}},
-                          Point{"under an edge midpoint", {0.25, 0.3, -0.3}},
-                          Point{"under a corner", {-0.4, 0.6, -0.3}},
+  // Near, not on, the panel's centre, an edge and a corner: a point exactly under an edge or a
+  // corner puts it on a cell boundary of the hemicube, where its quantisation is at its
+  // most regular, not its most typical.
+  for (const Point& pt : {Point{"near the centre", {0.2573, 0.0, 0.1459}},
+                          Point{"near an edge midpoint", {0.25, 0.3, -0.3041}},
+                          Point{"near a corner", {-0.4073, 0.6, -0.2959}},
                           Point{"off to the side", {1.6, 0.2, 1.1}}}) {
     CAPTURE(pt.where);
-    const double e = panel.measure(pt.p, up), expected = panel.expected(pt.p, up);
-    CHECK(e == doctest::Approx(expected).epsilon(0.01).scale(0));
+    for (bool exact : {true, false}) {
+      CAPTURE(exact);
+      const double e = panel.measure(pt.p, up, exact), expected = panel.expected(pt.p, up);
+      CHECK(e == doctest::Approx(expected).epsilon(0.01).scale(0));
+    }
   }
 }
 
@@ -64,13 +71,17 @@ TEST_CASE("sensor: a sensor turned 90 degrees sees the rectangle edge-on from th
   Panel panel;
   // Facing +x, below and to the -x side of the panel: the whole panel is in front of it.
   const glm::dvec3 p(-1.2, 0.8, 0.1), n(1, 0, 0);
-  CHECK(panel.measure(p, n) == doctest::Approx(panel.expected(p, n)).epsilon(0.01).scale(0));
   // Facing -z from beyond the panel's far edge.
   const glm::dvec3 q(0.3, 0.9, 1.5), m(0, 0, -1);
-  CHECK(panel.measure(q, m) == doctest::Approx(panel.expected(q, m)).epsilon(0.01).scale(0));
+  for (bool exact : {true, false}) {
+    CAPTURE(exact);
+    CHECK(panel.measure(p, n, exact) == doctest::Approx(panel.expected(p, n)).epsilon(0.01).scale(0));
+    CHECK(panel.measure(q, m, exact) == doctest::Approx(panel.expected(q, m)).epsilon(0.01).scale(0));
+  }
 }
 
 TEST_CASE("sensor: a sensor facing away from the light receives nothing") {
   Panel panel;
-  CHECK(panel.measure({0.2, 0.5, 0.1}, {0, -1, 0}) == 0.0);
+  CHECK(panel.measure({0.2, 0.5, 0.1}, {0, -1, 0}, true) == 0.0);
+  CHECK(panel.measure({0.2, 0.5, 0.1}, {0, -1, 0}, false) == 0.0);
 }

@@ -11,7 +11,7 @@
 
 using namespace dayflux;
 
-TEST_CASE("solver: closed box with a luminous ceiling conserves energy and meets E = phi/(A(1 - rho))") {
+TEST_CASE("solver: closed box with a luminous ceiling: mean irradiance phi/(A(1 - rho)), and nothing escapes") {
   for (double rho : {0.2, 0.5, 0.8}) {
     CAPTURE(rho);
     test::SceneBuilder sb;
@@ -34,13 +34,20 @@ TEST_CASE("solver: closed box with a luminous ceiling conserves energy and meets
     REQUIRE(stats.converged);
     const double area = 2 * (4 * 3 + 3 * 5 + 4 * 5);
     const double emitted = kPiValue * 100.0 * 4 * 5;
+    // The flux put in is the ceiling's, pi L A, computed here.
     CHECK(stats.injected == doctest::Approx(emitted).epsilon(1e-9).scale(0));
-    // Every lumen is absorbed somewhere or still waiting to be shot.
-    CHECK(stats.absorbed + stats.unshot + stats.escaped == doctest::Approx(emitted).epsilon(1e-9).scale(0));
+    // In a closed box every lumen shot lands on a face: nothing reaches a back face, a crack or
+    // empty cells.
     CHECK(stats.escaped < 1e-3 * emitted);
-    CHECK(stats.absorbed + stats.unshot == doctest::Approx(emitted).epsilon(0.001).scale(0));
-    double incident = 0;
-    for (uint32_t j = 0; j < mesh.elements.size(); ++j) incident += photopic(solver.incident()[j]);
+    // What the faces absorb, summed here from their irradiance and reflectance, is what was put
+    // in, less what is still unshot.
+    double incident = 0, absorbed = 0;
+    for (uint32_t j = 0; j < mesh.elements.size(); ++j) {
+      incident += photopic(solver.incident()[j]);
+      absorbed += (1 - rho) * photopic(solver.incident()[j]);
+    }
+    CHECK(absorbed + stats.unshot == doctest::Approx(emitted).epsilon(0.001).scale(0));
+    // The integrating-box result: the mean irradiance over the faces.
     CHECK(incident / area == doctest::Approx(emitted / (area * (1 - rho))).epsilon(0.01).scale(0));
   }
 }
