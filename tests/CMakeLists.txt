@@ -3,7 +3,7 @@ include(doctest)
 
 # CPU-only tests: one binary, each test case its own ctest entry.
 file(GLOB DAYFLUX_CPU_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-add_executable(dayflux_tests doctest_main.cpp support.cpp scene_builder.cpp ${DAYFLUX_CPU_TESTS})
+add_executable(dayflux_tests doctest_main.cpp support.cpp scene_builder.cpp validation_log.cpp ${DAYFLUX_CPU_TESTS})
 target_link_libraries(dayflux_tests PRIVATE dayflux_cli doctest::doctest)
 target_compile_definitions(dayflux_tests PRIVATE DAYFLUX_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                            DAYFLUX_EXAMPLES="${CMAKE_SOURCE_DIR}/examples")
@@ -17,7 +17,7 @@ doctest_discover_tests(dayflux_tests)
 set(DAYFLUX_GL_BACKENDS osmesa egl)
 file(GLOB DAYFLUX_GL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/test_*.cpp)
 if(DAYFLUX_GL_TESTS)
-  add_executable(dayflux_gl_tests doctest_main.cpp support.cpp scene_builder.cpp ${DAYFLUX_GL_TESTS})
+  add_executable(dayflux_gl_tests doctest_main.cpp support.cpp scene_builder.cpp validation_log.cpp ${DAYFLUX_GL_TESTS})
   target_link_libraries(dayflux_gl_tests PRIVATE dayflux_cli doctest::doctest)
   target_include_directories(dayflux_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(dayflux_gl_tests PRIVATE DAYFLUX_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

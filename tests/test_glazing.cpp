@@ -8,8 +8,16 @@
 
 #include "core/error.h"
 #include "daylight/glazing.h"
+#include "validation_log.h"
 
 using namespace dayflux;
+
+namespace {
+const dayflux::test::ValidationCase kPane{
+    "Glazing", "single-pane transmittance against angle",
+    "the transmittance of a 1.52-index pane of normal transmittance 0.88 from 0 to 89 degrees, exact Fresnel and Schlick's approximation",
+    "the table of the Fresnel equations for a pane with internal absorption (tau_n = 0.958415), to four decimals"};
+}  // namespace
 
 namespace {
 
@@ -136,9 +144,10 @@ TEST_CASE("glazing: pane transmittance, table 7.2 exact and Schlick columns") {
     CAPTURE(row.deg);
     const double c = cosDeg(row.deg);
     const double te = transmittance(exact, c);
-    CHECK(std::abs(te - row.t_exact) < kTable4);
+    CHECK_VALIDATION_ABS(kPane, "exact, " + std::to_string(int(row.deg)) + " deg", te, row.t_exact, kTable4);
     CHECK(std::abs(te / 0.88 - row.t_rel) < kTable4);
-    CHECK(std::abs(transmittance(schlick, c) - row.t_schlick) < kTable4);
+    CHECK_VALIDATION_ABS(kPane, "Schlick, " + std::to_string(int(row.deg)) + " deg", transmittance(schlick, c),
+                         row.t_schlick, kTable4);
     // VALIDATION's prose bounds Schlick-in-the-pane against the physics by about 0.035, but its
     // own table puts 80 degrees 0.0375 apart (0.3860 vs 0.4235); 0.04 covers the table.
     CHECK(std::abs(transmittance(schlick, c) - row.t_exact) < 0.04);

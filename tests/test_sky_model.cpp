@@ -11,8 +11,20 @@
 
 #include "core/error.h"
 #include "sky/sky_model.h"
+#include "validation_log.h"
 
 using namespace dayflux::sky;
+
+namespace {
+const dayflux::test::ValidationCase kCieTable{
+    "Sky models", "CIE general skies: horizontal illuminance over zenith luminance",
+    "Dv/Lz of all 15 CIE standard general sky types at sun altitudes 0-90 degrees, by the code's quadrature of the sky",
+    "ISO 15469:2004 / CIE S 011/E:2003 published table, to three decimals"};
+const dayflux::test::ValidationCase kOvercast{
+    "Sky models", "Moon and Spencer overcast sky",
+    "the horizontal illuminance over zenith luminance of the traditional CIE overcast sky",
+    "the closed form 7 pi / 9 (Moon and Spencer 1942)"};
+}  // namespace
 
 namespace {
 
@@ -215,7 +227,8 @@ TEST_CASE("CIE general sky: Dv/Lz table for all 15 types (VALIDATION 2.1)") {
       CAPTURE(type);
       CAPTURE(alts[j]);
       const double v = dvOverLz("cie:" + std::to_string(type), alts[j]);
-      CHECK(std::abs(v - table[type - 1][j]) <= 0.002);
+      CHECK_VALIDATION_ABS(kCieTable, "type " + std::to_string(type) + ", " + std::to_string(int(alts[j])) + " deg",
+                           v, table[type - 1][j], 0.002);
     }
   // The sun's azimuth does not change the integral.
   for (double az : {0.0, 37.0, 90.0, 271.0})
@@ -228,7 +241,7 @@ TEST_CASE("horizontalIntegral: closed forms") {
   for (const char* name : {"cie-overcast", "iesna-overcast"}) {
     const auto m = makeSkyModel(name, 0.3, 1);
     CHECK(m->relativeLuminance({0, 0, 1}) == doctest::Approx(1.0).epsilon(1e-15).scale(0));
-    CHECK(horizontalIntegral(*m) == doctest::Approx(7 * kPi / 9).epsilon(1e-13).scale(0));
+    CHECK_VALIDATION(kOvercast, name, horizontalIntegral(*m), 7 * kPi / 9, 1e-13);
     CHECK(horizontalIntegral(*m) == doctest::Approx(2.443461).epsilon(3e-7).scale(0));
   }
   // Azimuthally uniform CIE types against the E3 closed form; type 1 = 2.4496, type 5 = pi.

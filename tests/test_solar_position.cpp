@@ -7,8 +7,16 @@
 #include <initializer_list>
 
 #include "sky/solar_position.h"
+#include "validation_log.h"
 
 using namespace dayflux::sky;
+
+namespace {
+const dayflux::test::ValidationCase kSpa{
+    "Solar position", "NREL SPA, the published Golden case",
+    "the topocentric zenith and azimuth, incidence and equation of time for Golden, Colorado, 2003-10-17 12:30:30 local time",
+    "Reda and Andreas (2004), NREL/TP-560-34302, the worked example's printed values"};
+}  // namespace
 
 namespace {
 
@@ -133,11 +141,11 @@ TEST_CASE("SPA Golden example: parallax and topocentric values") {
 
 TEST_CASE("SPA Golden example: zenith, azimuth, incidence, equation of time") {
   const SpaResult r = computeSpa(golden());
-  CHECK_NEAR(r.zenith, 50.111622, printed(6));
+  CHECK_VALIDATION_ABS(kSpa, "zenith (deg)", r.zenith, 50.111622, printed(6));
   CHECK_NEAR(r.azimuth_astro, 14.340241, printed(6));
-  CHECK_NEAR(r.azimuth, 194.340241, printed(6));
-  CHECK_NEAR(r.incidence, 25.187000, printed(6));
-  CHECK_NEAR(r.eot, 14.64151, printed(5));
+  CHECK_VALIDATION_ABS(kSpa, "azimuth (deg)", r.azimuth, 194.340241, printed(6));
+  CHECK_VALIDATION_ABS(kSpa, "incidence (deg)", r.incidence, 25.187000, printed(6));
+  CHECK_VALIDATION_ABS(kSpa, "equation of time (min)", r.eot, 14.64151, printed(5));
 }
 
 TEST_CASE("SPA Golden, next day, with pvlib's delta T of 64.5 s") {

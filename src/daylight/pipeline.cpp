@@ -158,11 +158,14 @@ SolveResult solveScene(Scene scene_in, const SolveRequest& request, Progress& pr
   }
   record("sun");
   result.interior = interior.solve();
+  // What is left unshot is put back as an ambient term rather than lost (the solve stops with
+  // up to --tolerance of the flux unshot, which would read about that much low).
+  result.interior_ambient = interior.ambientIrradiance(transition_roles);
   record("interior interreflection");
   for (uint32_t j = 0; j < mesh.elements.size(); ++j) {
     if (interior.receives(j)) {
-      exitance[j] = interior.exitance(j);
-      irradiance[j] = interior.irradiance(j);
+      exitance[j] = interior.exitance(j) + mesh.elements[j].reflectance * result.interior_ambient;
+      irradiance[j] = interior.irradiance(j) + result.interior_ambient;
     }
   }
   result.exitance = exitance;

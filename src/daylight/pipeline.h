@@ -54,6 +54,10 @@ struct SolveResult {
   size_t pts_count = 0;                // how many of `sensors` came from --sensors
   std::optional<Grid> grid;
   SolverStats exterior, interior;
+  // The interior's ambient term (lm/m2 added to every interior element's irradiance), which puts
+  // back the flux left unshot. The exterior's residual, mostly bound for the sky, is reported
+  // and not put back.
+  glm::dvec3 interior_ambient{0};
   size_t projections = 0;              // parallel projections drawn
   size_t window_elements = 0;          // transition elements that transferred flux
   double transmitted_flux = 0;         // photopic lm through the transition surfaces

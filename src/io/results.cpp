@@ -14,8 +14,9 @@ std::string number(double v, const char* format) {
   return buf;
 }
 
+// The daylight factor's reference illuminance, 0 where a daylight factor is not defined.
 double daylightReference(const SolveResult& r) {
-  return r.daylight.sky ? r.daylight.diffuse_horizontal : 0.0;
+  return sky::daylightFactorUnavailable(r.daylight).empty() ? r.daylight.diffuse_horizontal : 0.0;
 }
 
 struct Stats {
@@ -106,6 +107,9 @@ nlohmann::ordered_json summaryJson(const SolveRequest& request, const SolveResul
   sky["diffuse_horizontal_lux"] = r.daylight.diffuse_horizontal;
   sky["global_horizontal_lux"] = r.daylight.global_horizontal;
   sky["unobstructed_horizontal_lux"] = r.daylight.diffuse_horizontal;
+  const std::string no_df = sky::daylightFactorUnavailable(r.daylight);
+  sky["daylight_factor_defined"] = no_df.empty();
+  if (!no_df.empty()) sky["daylight_factor_note"] = "no daylight factors: " + no_df;
   sky["ground_reflectance"] = r.daylight.ground_reflectance;
   sky["ground_luminance_cd_m2"] = r.daylight.ground_luminance;
   if (r.daylight.sky) sky["zenith_luminance_cd_m2"] = r.daylight.sky->zenithLuminance();
@@ -158,6 +162,8 @@ nlohmann::ordered_json summaryJson(const SolveRequest& request, const SolveResul
   nlohmann::ordered_json solve;
   solve["exterior"] = solverJson(r.exterior);
   solve["interior"] = solverJson(r.interior);
+  // The unshot flux put back as an ambient irradiance on every interior element.
+  solve["interior"]["ambient_lux"] = photopic(r.interior_ambient);
   solve["projections"] = r.projections;
   solve["window_elements"] = r.window_elements;
   solve["transmitted_lm"] = r.transmitted_flux;

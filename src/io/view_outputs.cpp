@@ -126,7 +126,8 @@ std::vector<std::string> writeImages(const SolveRequest& request, const SolveRes
     if (options.scale == FalseColourOptions::Scale::Log && unit == "lux") f.min = 1;
     return f;
   };
-  const bool daylit = r.daylight.sky != nullptr && r.daylight.diffuse_horizontal > 0;
+  // A daylight-factor picture only where daylight factors are defined (as in sensors.csv).
+  const bool daylit = sky::daylightFactorUnavailable(r.daylight).empty();
 
   if (r.grid) {
     std::vector<double> lux, df;

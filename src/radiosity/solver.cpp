@@ -53,6 +53,27 @@ glm::dvec3 RadiositySolver::exitance(uint32_t j) const {
   return (emitted_[j] + e.reflectance * incident_[j]) / e.area;
 }
 
+glm::dvec3 RadiositySolver::ambientIrradiance(RoleMask sinks) const {
+  glm::dvec3 unshot(0), reflecting_area(0);
+  double area = 0;
+  for (uint32_t j = 0; j < elements_.size(); ++j) {
+    const Element& e = elements_[j];
+    if (receives(j)) {
+      unshot += unshot_[j];
+      area += e.area;
+      reflecting_area += e.reflectance * e.area;
+    } else if ((sinks >> uint32_t(e.role)) & 1u) {
+      area += e.area;
+    }
+  }
+  glm::dvec3 ambient(0);
+  for (int c = 0; c < 3; ++c) {
+    const double absorbing = area - reflecting_area[c];  // area (1 - mean reflectance)
+    if (absorbing > 0) ambient[c] = unshot[c] / absorbing;
+  }
+  return ambient;
+}
+
 void RadiositySolver::render(const glm::dvec3& eye_on_surface, const glm::dvec3& normal,
                              glm::dvec3& eye, Frame& frame) {
   frame = Frame::fromNormal(normal);

@@ -66,6 +66,12 @@ class RadiositySolver {
   const SolverStats& stats() const { return stats_; }
   // Photopic lm put in so far (emission plus flux delivered from outside).
   double injectedFlux() const { return photopic(injected_); }
+  // The ambient term of Cohen et al. (1988): the flux still unshot when the solve stops, spread
+  // as if it had been interreflected over all receivers evenly, each reflecting its share: the
+  // irradiance (RGB lm/m2) it adds to every receiver. Elements of the `sinks` roles (windows
+  // and openings, where light leaves a room) take their share by area and reflect nothing. So
+  // what is put back is exactly what was left unshot, absorbed or let out.
+  glm::dvec3 ambientIrradiance(RoleMask sinks) const;
   const HemicubeLayout& layout() const { return layout_; }
 
   // Form factors from a point on a surface (lifted off it like a shooter) to every receiving

@@ -500,4 +500,19 @@ DaylightConditions makeDaylight(const DaylightSpec& spec) {
   return out;
 }
 
+std::string daylightFactorUnavailable(const DaylightConditions& d) {
+  if (!d.sky) return "no daylight sky (--sky none)";
+  if (d.diffuse_horizontal <= 0) return "the sky's horizontal illuminance is zero";
+  if (d.sky->model().sunDirection()) {
+    return "the " + d.sky->model().name() +
+           " sky's luminance depends on the sun's position; daylight factors are defined under "
+           "overcast or uniform skies (--sky cie-overcast)";
+  }
+  if (d.sun.up) {
+    return "the sky has a sun; daylight factors are defined under overcast or uniform skies "
+           "with no sun";
+  }
+  return "";
+}
+
 }  // namespace dayflux::sky

@@ -58,6 +58,13 @@ struct DaylightConditions {
 // Throws InputError("option --x", "", what) for missing, conflicting or out-of-range options.
 DaylightConditions makeDaylight(const DaylightSpec& spec);
 
+// A daylight factor (illuminance over the unobstructed horizontal illuminance of the same sky)
+// means something only under a sky whose distribution does not depend on the sun and with no
+// sun: the uniform sky, the traditional CIE overcast sky, the azimuthally uniform CIE general
+// skies (types 1, 3, 5), the IESNA overcast sky. Empty where it is defined; otherwise the
+// reason, for summary.json.
+std::string daylightFactorUnavailable(const DaylightConditions& daylight);
+
 // ---- daylight availability formulas used by makeDaylight (exposed for the tests) ----
 
 // IES RP-21-1984 (VALIDATION.md 2.4). Illuminances in lux, sun altitude in radians.

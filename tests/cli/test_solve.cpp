@@ -72,3 +72,42 @@ TEST_CASE("cli: progress goes to stderr unless --quiet") {
   CHECK(r.err.find("interreflection") != std::string::npos);
   CHECK(r.err.find("%") != std::string::npos);
 }
+
+TEST_CASE("cli: daylight factors only under overcast or uniform skies with no sun") {
+  const std::string windowed = std::string(DAYFLUX_TEST_DATA) + "/scenes/window-box.gltf";
+  struct Sky {
+    std::vector<std::string> args;
+    bool defined;
+  };
+  const Sky skies[] = {
+      {{"--sky", "cie-overcast"}, true},
+      {{"--sky", "uniform"}, true},
+      {{"--sky", "cie:1"}, true},
+      {{"--sky", "cie:12", "--sun-altitude", "40", "--sun-azimuth", "180"}, false},
+      {{"--sky", "cie:7", "--sun-altitude", "40", "--sun-azimuth", "180", "--direct-normal-lux", "0"}, false},
+      {{"--sky", "uniform", "--sun-altitude", "40", "--sun-azimuth", "180", "--direct-normal-lux", "50000"}, false},
+      {{"--sky", "perez", "--dni", "600", "--dhi", "120", "--sun-altitude", "40", "--sun-azimuth", "180"}, false},
+  };
+  for (const Sky& sky : skies) {
+    std::string name;
+    for (const auto& a : sky.args) name += a + " ";
+    CAPTURE(name);
+    TempDir out("df");
+    const auto dir = (out.path() / "r").string();
+    std::vector<std::string> args{"solve", windowed, "--grid", "0.8:0.5", "--out", dir, "--quiet"};
+    args.insert(args.end(), sky.args.begin(), sky.args.end());
+    const auto r = runDayflux(args);
+    CAPTURE(r.err);
+    REQUIRE(r.status == 0);
+    std::istringstream lines(readFile(std::filesystem::path(dir) / "sensors.csv"));
+    std::string line;
+    std::getline(lines, line);
+    std::getline(lines, line);
+    CHECK((line.back() != ',') == sky.defined);
+    const auto summary = nlohmann::json::parse(readFile(std::filesystem::path(dir) / "summary.json"));
+    CHECK(summary["sky"]["daylight_factor_defined"] == sky.defined);
+    CHECK(summary["sky"].contains("daylight_factor_note") == !sky.defined);
+    CHECK(summary["sensors"]["grid"].contains("daylight_factor") == sky.defined);
+    CHECK(std::filesystem::exists(std::filesystem::path(dir) / "grid-daylight-factor.png") == sky.defined);
+  }
+}

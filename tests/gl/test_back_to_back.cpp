@@ -7,13 +7,22 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "daylight/pipeline.h"
 #include "escape_check.h"
 #include "gl_fixture.h"
 #include "scene_builder.h"
+#include "validation_log.h"
 
 using namespace dayflux;
+
+namespace {
+const test::ValidationCase kTwins{
+    "Back-to-back surfaces", "storeys and rooms back to back against their twins 2 mm apart",
+    "sensors in two storeys whose floor lies on the ceiling below, and in two rooms sharing a wall, with and without outer skins on the walls",
+    "the same building with its parts 2 mm apart, where no two faces coincide"};
+}  // namespace
 
 namespace {
 
@@ -108,11 +117,11 @@ Outcome solveAndCheckEscape(const Scene& scene, const std::vector<Sensor>& senso
   return out;
 }
 
-void checkTwins(const Outcome& touching, const Outcome& apart) {
+void checkTwins(const Outcome& touching, const Outcome& apart, const std::string& what) {
   REQUIRE(touching.lux.size() == apart.lux.size());
   for (size_t i = 0; i < touching.lux.size(); ++i) {
     CAPTURE(i);
-    CHECK(touching.lux[i] == doctest::Approx(apart.lux[i]).epsilon(0.005).scale(0));
+    CHECK_VALIDATION(kTwins, what + ", sensor " + std::to_string(i), touching.lux[i], apart.lux[i], 0.005);
   }
 }
 
@@ -143,7 +152,7 @@ TEST_CASE("back to back: two storeys, a floor on the ceiling below, equal their 
     sensors_apart.insert(sensors_apart.end(), upper_apart.begin(), upper_apart.end());
     const Outcome touching = solveAndCheckEscape(storeys(0, skins), sensors, "storeys touching");
     const Outcome apart = solveAndCheckEscape(storeys(0.002, skins), sensors_apart, "storeys apart");
-    checkTwins(touching, apart);
+    checkTwins(touching, apart, skins ? "storeys, with skins" : "storeys");
   }
 }
 
@@ -156,6 +165,6 @@ TEST_CASE("back to back: two rooms sharing a wall equal their twin 2 mm apart") 
     sensors_apart.insert(sensors_apart.end(), right_apart.begin(), right_apart.end());
     const Outcome touching = solveAndCheckEscape(sideBySide(0, skins), sensors, "rooms touching");
     const Outcome apart = solveAndCheckEscape(sideBySide(0.002, skins), sensors_apart, "rooms apart");
-    checkTwins(touching, apart);
+    checkTwins(touching, apart, skins ? "shared wall, with skins" : "shared wall");
   }
 }

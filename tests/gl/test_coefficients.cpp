@@ -80,6 +80,10 @@ TEST_CASE("coefficients: hours from coefficients equal direct solves of the same
                                     {{4.0, 1.20, 4.5}, {-1, 0, 0}}};
   annual::CoefficientRequest q;
   q.solve = settings();
+  // Reinhart MF:2 (577 patches): with the Tregenza 145, the sunny hour's clear sky differs from
+  // its per-direction evaluation in a single solve by 1 % at the first sensor, the patches'
+  // own discretisation (docs/validation.md, Perez skies), not the transport checked here.
+  q.sky_subdivision = 2;
   for (const Weather& w : hours) {
     q.sun_directions.push_back(sky::enuFromAltAz(w.altitude * sky::kDeg, w.azimuth * sky::kDeg));
   }

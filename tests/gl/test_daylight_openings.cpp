@@ -9,8 +9,28 @@
 #include "daylight/pipeline.h"
 #include "gl_fixture.h"
 #include "scene_builder.h"
+#include "validation_log.h"
 
 using namespace dayflux;
+
+namespace {
+const test::ValidationCase kRoofOpening{
+    "Daylight through openings", "sky component under a 1 x 1 m roof opening",
+    "the sky component at a sensor under a roof opening in a black room, uniform and CIE overcast skies, heights 0.5-4 m and off its axis",
+    "CIE 171:2006 test-case type; the published values (h = 3 m: 3.4107 % uniform, 4.3590 % overcast) and a 400 x 400 quadrature of the sky through the opening"};
+const test::ValidationCase kGlazedRoof{
+    "Daylight through openings", "glazed roof light",
+    "the same through a single pane (n 1.52, normal transmittance 0.88), with its angular transmittance",
+    "quadrature of the sky through the opening weighted by the exact Fresnel pane transmittance"};
+const test::ValidationCase kFacade{
+    "Daylight through openings", "sky component beside a facade opening",
+    "the sky component at a sensor in front of a vertical opening in a black room",
+    "CIE 171:2006 test-case type; the published values (1 x 1 m, 1 m away: 7.1093 % uniform, 5.8677 % overcast) and quadrature"};
+const test::ValidationCase kGlazedFacade{
+    "Daylight through openings", "glazed facade window",
+    "horizontal and vertical sensors behind a glazed facade window",
+    "quadrature of the sky through the window weighted by the exact Fresnel pane transmittance"};
+}  // namespace
 
 namespace {
 
@@ -123,8 +143,11 @@ TEST_CASE("daylight: sky component under a 1 x 1 m roof opening (VALIDATION 5.2)
     for (bool exact : kExactModes) {
       CAPTURE(exact);
       for (Sky sky : {Sky::Uniform, Sky::Overcast}) {
-        CHECK(solveSensors(scene, sky, s, exact)[0] ==
-              doctest::Approx(skyComponent(sky, p, up, o, u, v, noLoss)).epsilon(0.02).scale(0));
+        CHECK_VALIDATION(kRoofOpening,
+                         std::string(exact ? "" : "hemicube only, ") +
+                             (sky == Sky::Uniform ? "uniform" : "overcast") + ", h " + std::to_string(row.h).substr(0, 3) + " m",
+                         solveSensors(scene, sky, s, exact)[0],
+                         skyComponent(sky, p, up, o, u, v, noLoss), 0.02);
       }
     }
   }
@@ -140,8 +163,10 @@ TEST_CASE("daylight: sky component off the axis of a roof opening, h = 3 m (VALI
     const auto overcast = solveSensors(scene, Sky::Overcast, s, exact);
     for (int i = 0; i < 3; ++i) {
       CAPTURE(i);
-      CHECK(100 * uniform[size_t(i)] == doctest::Approx(u_expected[i]).epsilon(0.02).scale(0));
-      CHECK(100 * overcast[size_t(i)] == doctest::Approx(o_expected[i]).epsilon(0.02).scale(0));
+      const std::string at = std::string(exact ? "hemicube only, " : "") + "h 3 m, " +
+                             std::to_string(s[size_t(i)].position.x).substr(0, 3) + " m off the axis, ";
+      CHECK_VALIDATION(kRoofOpening, at + "uniform", 100 * uniform[size_t(i)], u_expected[i], 0.02);
+      CHECK_VALIDATION(kRoofOpening, at + "overcast", 100 * overcast[size_t(i)], o_expected[i], 0.02);
     }
   }
 }
@@ -172,7 +197,10 @@ TEST_CASE("daylight: glazed roof light, with the pane's angular transmittance") 
         for (size_t i = 0; i < s.size(); ++i) {
           CAPTURE(i);
           const double expected = skyComponent(sky, s[i].position, s[i].direction, o, u, v, transmit);
-          CHECK(sc[i] == doctest::Approx(expected).epsilon(0.02).scale(0));
+          CHECK_VALIDATION(kGlazedRoof,
+                           std::string(exact ? "" : "hemicube only, ") + (sky == Sky::Uniform ? "uniform" : "overcast") +
+                               ", h " + std::to_string(h).substr(0, 3) + " m, sensor " + std::to_string(i),
+                           sc[i], expected, 0.02);
           // The glass costs more than its normal transmittance where the view is oblique.
           CHECK(sc[i] < 0.88 * skyComponent(sky, s[i].position, s[i].direction, o, u, v, noLoss));
         }
@@ -226,8 +254,11 @@ TEST_CASE("daylight: sky component beside a facade opening (VALIDATION 5.3)") {
     for (bool exact : kExactModes) {
       CAPTURE(exact);
       for (Sky sky : {Sky::Uniform, Sky::Overcast}) {
-        CHECK(solveSensors(scene, sky, s, exact)[0] ==
-              doctest::Approx(skyComponent(sky, p, up, o, u, v, noLoss)).epsilon(0.02).scale(0));
+        CHECK_VALIDATION(kFacade,
+                         std::string(exact ? "" : "hemicube only, ") + (sky == Sky::Uniform ? "uniform" : "overcast") +
+                             ", " + std::to_string(row.w).substr(0, 3) + " x " + std::to_string(row.h).substr(0, 3) +
+                             " m at " + std::to_string(row.d).substr(0, 3) + " m",
+                         solveSensors(scene, sky, s, exact)[0], skyComponent(sky, p, up, o, u, v, noLoss), 0.02);
       }
     }
   }
@@ -250,7 +281,10 @@ TEST_CASE("daylight: glazed facade window, with the pane's angular transmittance
         CAPTURE(i);
         const double expected = skyComponent(sky, s[i].position, s[i].direction, o, u, v,
                                              [&](double c) { return t(c); });
-        CHECK(sc[i] == doctest::Approx(expected).epsilon(0.02).scale(0));
+        CHECK_VALIDATION(kGlazedFacade,
+                         std::string(exact ? "" : "hemicube only, ") + (sky == Sky::Uniform ? "uniform" : "overcast") +
+                             ", sensor " + std::to_string(i),
+                         sc[i], expected, 0.02);
       }
     }
   }

@@ -11,8 +11,20 @@
 #include "radiosity/solver.h"
 #include "scene/mesh.h"
 #include "scene_builder.h"
+#include "validation_log.h"
 
 using namespace dayflux;
+
+namespace {
+const test::ValidationCase kHottel{
+    "Form factors", "area to area",
+    "hemicube form factors between rectangles, averaged over the receiving surface's elements",
+    "closed forms: opposed rectangles (Hottel), perpendicular rectangles with a common edge"};
+const test::ValidationCase kPoint{
+    "Form factors", "differential area to a rectangle",
+    "a point's form factor to a parallel and to a perpendicular rectangle, shooting and as a sensor without the exact credit, a few millimetres off the rectangle's corner",
+    "Lambert's contour integral, itself checked against the closed corner forms to six decimals"};
+}  // namespace
 
 namespace {
 
@@ -87,25 +99,25 @@ Scene perpendicular(double l, double w, double h) {
 TEST_CASE("hemicube: directly opposed unit squares one apart (Hottel 0.199825)") {
   Setup s(opposed(1, 1, 1), 1.0 / 16);
   const double f = s.surfaceToSurface(0, 1);
-  CHECK(f == doctest::Approx(0.199825).epsilon(0.005).scale(0));
+  CHECK_VALIDATION(kHottel, "opposed unit squares one apart", f, 0.199825, 0.005);
 }
 
 TEST_CASE("hemicube: opposed rectangles 2 x 1 one apart (0.285875)") {
   Setup s(opposed(2, 1, 1), 1.0 / 12);
-  CHECK(s.surfaceToSurface(0, 1) == doctest::Approx(0.285875).epsilon(0.005).scale(0));
+  CHECK_VALIDATION(kHottel, "opposed 2 x 1 rectangles one apart", s.surfaceToSurface(0, 1), 0.285875, 0.005);
 }
 
 TEST_CASE("hemicube: perpendicular unit squares sharing an edge (0.200044)") {
   Setup s(perpendicular(1, 1, 1), 1.0 / 16);
-  CHECK(s.surfaceToSurface(0, 1) == doctest::Approx(0.200044).epsilon(0.005).scale(0));
+  CHECK_VALIDATION(kHottel, "perpendicular unit squares, common edge", s.surfaceToSurface(0, 1), 0.200044, 0.005);
 }
 
 TEST_CASE("hemicube: reciprocity of perpendicular rectangles 1 x 2 and 1 x 1") {
   // l = 1, w = 2, h = 1: F12 = 0.116426, F21 = 0.232853 (VALIDATION 6.4).
   Setup s(perpendicular(1, 2, 1), 1.0 / 12);
   const double f12 = s.surfaceToSurface(0, 1), f21 = s.surfaceToSurface(1, 0);
-  CHECK(f12 == doctest::Approx(0.116426).epsilon(0.005).scale(0));
-  CHECK(f21 == doctest::Approx(0.232853).epsilon(0.005).scale(0));
+  CHECK_VALIDATION(kHottel, "perpendicular 1 x 2 to 1 x 1", f12, 0.116426, 0.005);
+  CHECK_VALIDATION(kHottel, "perpendicular 1 x 1 to 1 x 2", f21, 0.232853, 0.005);
   CHECK(2 * f12 == doctest::Approx(1 * f21).epsilon(0.01).scale(0));
 }
 
@@ -131,8 +143,10 @@ TEST_CASE("hemicube: differential element to a parallel rectangle through its co
     // boundary of four cells), shooting and measuring without the exact credit.
     const glm::dvec3 eye(0.0037, 0, 0.0061);
     const double expected = test::pointToPolygon(eye, {0, 1, 0}, rect);
-    CHECK(s.pointToSurface(eye, {0, 1, 0}, 0) == doctest::Approx(expected).epsilon(0.005).scale(0));
-    CHECK(s.measured(eye, {0, 1, 0}, 0) == doctest::Approx(expected).epsilon(0.005).scale(0));
+    const std::string what = "parallel " + std::to_string(k.a).substr(0, 3) + " x " +
+                             std::to_string(k.b).substr(0, 3) + " at " + std::to_string(k.c).substr(0, 3);
+    CHECK_VALIDATION(kPoint, what + ", shooting", s.pointToSurface(eye, {0, 1, 0}, 0), expected, 0.005);
+    CHECK_VALIDATION(kPoint, what + ", sensor, hemicube only", s.measured(eye, {0, 1, 0}, 0), expected, 0.005);
   }
 }
 
@@ -156,8 +170,10 @@ TEST_CASE("hemicube: differential element to a perpendicular rectangle") {
     // plane, so the wall stays above the element's horizon.
     const glm::dvec3 eye(0.0037, -0.0023, 0.0061);
     const double expected = test::pointToPolygon(eye, {0, 1, 0}, rect);
-    CHECK(s.pointToSurface(eye, {0, 1, 0}, 0) == doctest::Approx(expected).epsilon(0.005).scale(0));
-    CHECK(s.measured(eye, {0, 1, 0}, 0) == doctest::Approx(expected).epsilon(0.005).scale(0));
+    const std::string what = "perpendicular " + std::to_string(k.w).substr(0, 3) + " x " +
+                             std::to_string(k.h).substr(0, 3) + " at " + std::to_string(k.d).substr(0, 3);
+    CHECK_VALIDATION(kPoint, what + ", shooting", s.pointToSurface(eye, {0, 1, 0}, 0), expected, 0.005);
+    CHECK_VALIDATION(kPoint, what + ", sensor, hemicube only", s.measured(eye, {0, 1, 0}, 0), expected, 0.005);
   }
 }
 
@@ -179,8 +195,8 @@ TEST_CASE("hemicube: in a closed cube every cell sees a face, and face to face i
   double floor_sum = 0;
   for (uint32_t k = 1; k < 6; ++k) floor_sum += s.surfaceToSurface(0, k);
   CHECK(floor_sum == doctest::Approx(1.0).epsilon(0.005).scale(0));
-  CHECK(s.surfaceToSurface(0, 1) == doctest::Approx(0.199825).epsilon(0.005).scale(0));
-  CHECK(s.surfaceToSurface(0, 2) == doctest::Approx(0.200044).epsilon(0.005).scale(0));
+  CHECK_VALIDATION(kHottel, "cube, face to opposite face", s.surfaceToSurface(0, 1), 0.199825, 0.005);
+  CHECK_VALIDATION(kHottel, "cube, face to adjacent face", s.surfaceToSurface(0, 2), 0.200044, 0.005);
 }
 
 TEST_CASE("hemicube: delta form factors sum to one over the five faces") {

@@ -24,8 +24,16 @@
 #include "gl_fixture.h"
 #include "path_tracer.h"
 #include "scene_builder.h"
+#include "validation_log.h"
 
 using namespace dayflux;
+
+namespace {
+const test::ValidationCase kMonteCarlo{
+    "Interreflection", "daylit rooms against a path tracer",
+    "sensors in a side-lit glazed room and a roof-lit room with reflective surfaces, uniform and CIE overcast skies: within 2 % mean and 5 % max of the tracer",
+    "a brute-force Monte Carlo path tracer written in tests/ (no engine code), whose standard error is below 0.4 %"};
+}  // namespace
 
 namespace {
 
@@ -219,6 +227,7 @@ Comparison against(const SolveResult& result, const std::vector<mc::Estimate>& t
     std::printf("mc:   (%4.2f, %4.2f)  %12.2f  %11.2f  %8.2f  %5.2f  %+7.2f\n", room.sensors[i].x,
                 room.sensors[i].z, rad, e.mean, e.standard_error, 100 * e.relativeError(),
                 100 * diff);
+    test::logValidation(kMonteCarlo, room.name + ", " + label + ", sensor " + std::to_string(i), rad, e.mean, 0.05);
     c.mean_abs += std::fabs(diff) / double(room.sensors.size());
     c.max_abs = std::max(c.max_abs, std::fabs(diff));
     c.max_rel_se = std::max(c.max_rel_se, e.relativeError());

@@ -29,8 +29,16 @@
 #include "gl_fixture.h"
 #include "perez_reference.h"
 #include "scene_builder.h"
+#include "validation_log.h"
 
 using namespace dayflux;
+
+namespace {
+const test::ValidationCase kPerez{
+    "Perez skies", "Perez skies through openings",
+    "the diffuse illuminance at sensors behind a facade opening, a glazed window and a roof opening, clearness bins 1 to 8, the sun in front (seen and beside the opening) and behind",
+    "the continuous Perez 1993 model, implemented in the test from its coefficient table and normalised by its own integral of the dome, integrated over the cone seen through the opening (sun-centred Gauss-Legendre)"};
+}  // namespace
 namespace ref = dayflux::test::perez_ref;
 
 namespace {
@@ -291,7 +299,10 @@ std::vector<Row> compareOnce(const Scene& scene, const Opening& w, const SkyCase
     const SensorReading& got = r.readings[i];
     const double got_diffuse = got.illuminance - got.sun;
     REQUIRE(diffuse > 0);
-    CHECK(got_diffuse == doctest::Approx(diffuse).epsilon(0.01).scale(0));
+    CHECK_VALIDATION(kPerez,
+                     std::string(exact_view ? "" : "hemicube only (512), ") + sky_label + ", sun " + sun_label +
+                         ", sensor " + std::to_string(i),
+                     got_diffuse, diffuse, 0.01);
     if (seen) {
       CHECK(got.sun == doctest::Approx(sun_ref).epsilon(0.01).scale(0));
     } else {

@@ -7,8 +7,16 @@
 #include "radiosity/sensors.h"
 #include "radiosity/solver.h"
 #include "scene_builder.h"
+#include "validation_log.h"
 
 using namespace dayflux;
+
+namespace {
+const test::ValidationCase kLambert{
+    "Form factors", "sensor under a luminous rectangle",
+    "the illuminance a sensor measures from a Lambertian luminous 1.3 x 0.9 m panel, facing up and turned 90 degrees, near its centre, an edge and a corner",
+    "Lambert's contour integral for a differential area to a polygon, E = pi L F"};
+}  // namespace
 
 namespace {
 constexpr double kLuminance = 1000;  // cd/m2
@@ -62,7 +70,7 @@ TEST_CASE("sensor: illuminance under a luminous rectangle matches Lambert's cont
     for (bool exact : {true, false}) {
       CAPTURE(exact);
       const double e = panel.measure(pt.p, up, exact), expected = panel.expected(pt.p, up);
-      CHECK(e == doctest::Approx(expected).epsilon(0.01).scale(0));
+      CHECK_VALIDATION(kLambert, std::string(exact ? "" : "hemicube only, ") + pt.where, e, expected, 0.01);
     }
   }
 }
@@ -75,8 +83,9 @@ TEST_CASE("sensor: a sensor turned 90 degrees sees the rectangle edge-on from th
   const glm::dvec3 q(0.3, 0.9, 1.5), m(0, 0, -1);
   for (bool exact : {true, false}) {
     CAPTURE(exact);
-    CHECK(panel.measure(p, n, exact) == doctest::Approx(panel.expected(p, n)).epsilon(0.01).scale(0));
-    CHECK(panel.measure(q, m, exact) == doctest::Approx(panel.expected(q, m)).epsilon(0.01).scale(0));
+    const std::string mode = exact ? "" : "hemicube only, ";
+    CHECK_VALIDATION(kLambert, mode + "facing +x", panel.measure(p, n, exact), panel.expected(p, n), 0.01);
+    CHECK_VALIDATION(kLambert, mode + "facing -z", panel.measure(q, m, exact), panel.expected(q, m), 0.01);
   }
 }
 

@@ -8,8 +8,16 @@
 #include "gl_fixture.h"
 #include "radiosity/solver.h"
 #include "scene_builder.h"
+#include "validation_log.h"
 
 using namespace dayflux;
+
+namespace {
+const test::ValidationCase kBox{
+    "Interreflection", "closed box with a luminous ceiling",
+    "the mean irradiance over the faces of a 4 x 3 x 5 m box whose ceiling emits, reflectances 0.2, 0.5 and 0.8",
+    "the integrating-box balance E = phi / (A (1 - rho))"};
+}  // namespace
 
 TEST_CASE("solver: closed box with a luminous ceiling: mean irradiance phi/(A(1 - rho)), and nothing escapes") {
   for (double rho : {0.2, 0.5, 0.8}) {
@@ -48,7 +56,8 @@ TEST_CASE("solver: closed box with a luminous ceiling: mean irradiance phi/(A(1 
     }
     CHECK(absorbed + stats.unshot == doctest::Approx(emitted).epsilon(0.001).scale(0));
     // The integrating-box result: the mean irradiance over the faces.
-    CHECK(incident / area == doctest::Approx(emitted / (area * (1 - rho))).epsilon(0.01).scale(0));
+    CHECK_VALIDATION(kBox, "rho " + std::to_string(rho).substr(0, 3), incident / area,
+                     emitted / (area * (1 - rho)), 0.01);
   }
 }
 

@@ -20,8 +20,16 @@
 #include "radiosity/item_scene.h"
 #include "gl_fixture.h"
 #include "scene_builder.h"
+#include "validation_log.h"
 
 using namespace dayflux;
+
+namespace {
+const test::ValidationCase kGrilles{
+    "Thin occluders", "grilles, louvres and a blind in front of an opening",
+    "six sensors behind bars, mullions, slats, a 45-degree blind and a grille (1-5 cm wide, 10-50 cm apart, 1-20 cm inside) in front of a 2 x 1.5 m opening in a black room, uniform and CIE overcast",
+    "the opening less each bar's shadow on its plane (central projection from the sensor), integrated by Gauss-Legendre over the free rectangles, checked against Lambert's formula"};
+}  // namespace
 
 namespace {
 
@@ -227,7 +235,10 @@ void checkGrilles(bool exact_view) {
             referenceShare(visibleOpening(g, s[i].position), sky, s[i].position, s[i].direction);
         const double got = r.readings[i].illuminance / 10000;
         worst = std::max(worst, std::abs(got / expected - 1));
-        CHECK(got == doctest::Approx(expected).epsilon(0.02).scale(0));
+        CHECK_VALIDATION(kGrilles,
+                         std::string(exact_view ? "" : "hemicube only, ") + g.name + ", " +
+                             (sky == Sky::Uniform ? "uniform" : "overcast") + ", sensor " + std::to_string(i),
+                         got, expected, 0.02);
       }
     }
   }
