@@ -5,13 +5,18 @@
 //       hemicubes per second (render + readback, and the CPU histogram with the hybrid step)
 //   dayflux_bench solve [--elements ...] [--backends ...]
 //       progressive-refinement solve of a luminous-ceiling room to 1 % unshot
-//   dayflux_bench pipeline SCENE [dayflux solve options]
-//       one full solve of a scene, stage by stage
-//   dayflux_bench annual SCENE --epw FILE [dayflux annual options]
-//       a year of hours: daylight coefficients (by stage) and the hourly evaluation
+//   dayflux_bench pipeline SCENE [--repeat N] [dayflux solve options]
+//       full solves of a scene, stage by stage: median, minimum and maximum of N runs (3)
+//   dayflux_bench annual SCENE --epw FILE [--repeat N] [dayflux annual options]
+//       a year of hours: daylight coefficients (by stage) and the hourly evaluation, N runs
 //
-// Prints a table; timings are the minimum over repeats where repeats are made.
+// Prints a table with the element counts and the peak resident memory. The hemicube and solve
+// modes give the minimum over repeats (a kernel's speed); the pipeline and annual modes the
+// median (what a user waits for).
+#include <sys/resource.h>
+
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -197,42 +202,98 @@ cli::Parsed parseCommand(const char* command, int argc, char** argv, const char*
   return cli::parseArguments(args);
 }
 
+// `--repeat N` (default 3) is the benchmark's own: removed from the arguments passed on.
+int takeRepeat(int& argc, char** argv) {
+  int repeat = 3;
+  for (int i = 2; i + 1 < argc; ++i) {
+    if (std::string(argv[i]) != "--repeat") continue;
+    repeat = std::max(1, std::atoi(argv[i + 1]));
+    for (int k = i; k + 2 < argc; ++k) argv[k] = argv[k + 2];
+    argc -= 2;
+    break;
+  }
+  return repeat;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n == 0 ? 0.0 : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Peak resident memory of this process so far, MiB.
+double peakMiB() {
+  struct rusage u {};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_maxrss) / 1024.0;
+}
+
+// Stage timings of repeated runs, in first-seen order, and their medians.
+struct StageTable {
+  std::vector<std::string> names;
+  std::map<std::string, std::vector<double>> seconds;
+  void add(const std::string& name, double s) {
+    if (!seconds.count(name)) names.push_back(name);
+    seconds[name].push_back(s);
+  }
+  void print(const char* title, int repeat) const {
+    std::printf("%-36s %10s %10s %10s   (%d runs)\n", title, "median s", "min s", "max s", repeat);
+    for (const auto& n : names) {
+      const auto& v = seconds.at(n);
+      std::printf("%-36s %10.3f %10.3f %10.3f\n", n.c_str(), median(v),
+                  *std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end()));
+    }
+  }
+};
+
 int benchPipeline(int argc, char** argv) {
+  const int repeat = takeRepeat(argc, argv);
   const auto parsed = parseCommand("solve", argc, argv, "/tmp/dayflux-bench-out");
   Progress progress(true);
-  const SolveResult r = runSolve(parsed.solve.request, progress);
+  StageTable table;
+  SolveResult r;
+  for (int k = 0; k < repeat; ++k) {
+    r = runSolve(parsed.solve.request, progress);
+    for (const auto& t : r.timings) table.add(t.name, t.seconds);
+    table.add("total", r.total_seconds);
+  }
   std::printf("scene %s\nrenderer %s (%s)\nelements %zu (interior %zu, exterior %zu, window %zu, "
-              "opening %zu), patches %zu\n",
+              "opening %zu), patches %zu, sensors %zu\n",
               parsed.solve.request.scene_path.c_str(), r.gl.renderer.c_str(), r.gl.backend.c_str(),
               r.mesh.elements.size(), r.mesh.count(Role::Interior), r.mesh.count(Role::Exterior),
-              r.mesh.count(Role::Window), r.mesh.count(Role::Opening), r.mesh.patches.size());
-  std::printf("%-28s %10s\n", "stage", "seconds");
-  for (const auto& t : r.timings) std::printf("%-28s %10.3f\n", t.name.c_str(), t.seconds);
-  std::printf("%-28s %10.3f\n", "total", r.total_seconds);
+              r.mesh.count(Role::Window), r.mesh.count(Role::Opening), r.mesh.patches.size(),
+              r.sensors.size());
+  table.print("stage", repeat);
   std::printf("exterior shots %zu, interior shots %zu (residual %.2f %%), projections %zu, "
-              "window elements %zu, sensors %zu\n",
+              "window elements %zu, peak memory %.0f MiB\n",
               r.exterior.shots, r.interior.shots,
               r.interior.injected > 0 ? 100 * r.interior.unshot / r.interior.injected : 0.0,
-              r.projections, r.window_elements, r.sensors.size());
+              r.projections, r.window_elements, peakMiB());
   return 0;
 }
 
 int benchAnnual(int argc, char** argv) {
+  const int repeat = takeRepeat(argc, argv);
   const auto parsed = parseCommand("annual", argc, argv, "/tmp/dayflux-bench-annual");
   Progress progress(true);
-  const annual::AnnualResult r = annual::runAnnual(parsed.annual.request, progress);
+  StageTable table;
+  annual::AnnualResult r;
+  for (int k = 0; k < repeat; ++k) {
+    r = annual::runAnnual(parsed.annual.request, progress);
+    for (const auto& t : r.coefficients.timings) table.add("coefficients: " + t.name, t.seconds);
+    table.add("coefficients (total)", r.coefficient_seconds);
+    table.add("hourly evaluation (8760 h)", r.hourly_seconds);
+    table.add("total", r.total_seconds);
+  }
   const auto& c = r.coefficients;
   std::printf("scene %s, weather %s\nrenderer %s (%s)\n", parsed.annual.request.solve.scene_path.c_str(),
               parsed.annual.request.epw_path.c_str(), c.gl.renderer.c_str(), c.gl.backend.c_str());
   std::printf("elements %zu (window %zu), sensors %zu, sky patches %zu, sun bins %zu, daylit hours %lld\n",
               c.elements, c.window_elements, r.sensors.size(), c.patches.size(), c.sun_bins.size(),
               (long long)r.daylit_hours);
-  std::printf("%-36s %10s\n", "stage", "seconds");
-  for (const auto& t : c.timings) std::printf("%-36s %10.3f\n", ("coefficients: " + t.name).c_str(), t.seconds);
-  std::printf("%-36s %10.3f\n", "coefficients (total)", r.coefficient_seconds);
-  std::printf("%-36s %10.3f\n", "hourly evaluation (8760 h)", r.hourly_seconds);
-  std::printf("%-36s %10.3f\n", "total", r.total_seconds);
-  std::printf("sDA300/50%% %.1f %%, ASE1000,250h %.1f %%\n", r.sda, r.ase);
+  table.print("stage", repeat);
+  std::printf("sDA300/50%% %.1f %%, ASE1000,250h %.1f %%, peak memory %.0f MiB\n", r.sda, r.ase,
+              peakMiB());
   return 0;
 }
 
