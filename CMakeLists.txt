@@ -26,6 +26,7 @@ find_package(TinyGLTF CONFIG REQUIRED)
 find_package(OpenEXR 3 CONFIG REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
 
 # Shaders are compiled into the library so no file is looked up at run time.
 file(GLOB DAYFLUX_SHADERS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/glsl/*.glsl)
@@ -54,7 +55,7 @@ target_link_libraries(dayflux_lib PUBLIC PkgConfig::OSMESA OpenGL::EGL glm::glm 
 file(GLOB DAYFLUX_CMD_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cmd/*.cpp)
 list(FILTER DAYFLUX_CMD_SOURCES EXCLUDE REGEX "/main\\.cpp$")
 add_library(dayflux_cli STATIC ${DAYFLUX_CMD_SOURCES})
-target_link_libraries(dayflux_cli PUBLIC dayflux_lib)
+target_link_libraries(dayflux_cli PUBLIC dayflux_lib PRIVATE CLI11::CLI11)
 target_compile_options(dayflux_cli PRIVATE -Wall -Wextra)
 add_executable(dayflux src/cmd/main.cpp)
 target_link_libraries(dayflux PRIVATE dayflux_cli)

@@ -1,6 +1,7 @@
 #pragma once
-// What the fuzzers share: the oracle beyond "no crash". An InputError must be one line (INTERFACE.md
-// section 4); anything a fuzzer finds wrong with a result aborts, so libFuzzer keeps the input.
+// What the fuzzers share: the oracle beyond "no crash". An InputError must be one line
+// (README.md's note on bad input); anything a fuzzer finds wrong with a result aborts, so
+// libFuzzer keeps the input.
 // Exceptions other than InputError are not caught anywhere: they escape LLVMFuzzerTestOneInput,
 // std::terminate aborts, and libFuzzer reports the input as a crash.
 #include <cmath>

@@ -23,7 +23,20 @@ using dayflux::fuzz::expect;
 void parse(const std::vector<std::string>& args) {
   try {
     const dayflux::cli::Parsed parsed = dayflux::cli::parseArguments(args);
-    if (parsed.action != dayflux::cli::Action::Solve) return;
+    using dayflux::cli::Action;
+    if (parsed.action == Action::Help || parsed.action == Action::Version || parsed.action == Action::Usage) {
+      expect(!parsed.text.empty(), "help, version or usage without text");
+      return;
+    }
+    if (parsed.action == Action::Annual) {
+      expect(!parsed.annual.out_dir.empty(), "annual parsed without --out");
+      expect(!parsed.annual.request.epw_path.empty(), "annual parsed without --epw");
+      return;
+    }
+    if (parsed.action == Action::Check) {
+      expect(!parsed.check.request.scene_path.empty(), "check parsed without a scene");
+      return;
+    }
     const dayflux::cli::SolveCommand& cmd = parsed.solve;
     expect(!cmd.out_dir.empty(), "solve parsed without --out");
     for (const dayflux::cli::ViewSpec& v : cmd.views) {

@@ -54,11 +54,39 @@ def window_box():
     g.write(os.path.join(OUT, "window-box.gltf"))
 
 
+def cabinet_room():
+    """window-box.gltf with a cabinet (faces out) standing on the floor in its north-west corner,
+    x and z 0.1..1.1 m, 1 m high: at --grid 0.8:0.5 the four grid points x, z in {0.25, 0.75}
+    lie inside it and are flagged. It has no bottom, as furniture on a floor is often modelled
+    (the floor closes it)."""
+    from gltf_writer import wall_with_holes
+    g = Gltf()
+    grey = g.material("grey", (0.5, 0.5, 0.5))
+    glass = g.material("glass", (1, 1, 1), transmission=0.8, ior=1.52)
+    W, H, D = 3.0, 2.5, 4.0
+    g.mesh("floor", rect((0, 0, 0), (0, 0, D), (W, 0, 0)), grey)
+    g.mesh("ceiling", rect((0, H, 0), (W, 0, 0), (0, 0, D)), grey)
+    g.mesh("wall west", rect((0, 0, 0), (0, H, 0), (0, 0, D)), grey)
+    g.mesh("wall east", rect((W, 0, 0), (0, 0, D), (0, H, 0)), grey)
+    g.mesh("wall north", rect((0, 0, 0), (W, 0, 0), (0, H, 0)), grey)
+    g.mesh("wall south", wall_with_holes((0, 0, D), H, W, (0, 1, 0), (1, 0, 0), [(0.9, 0.75, 2.1, 2.25)]), grey)
+    g.mesh("window", rect((0.75, 0.9, D), (0, 1.2, 0), (1.5, 0, 0)), glass)
+    c0, c1, ch = 0.1, 1.1, 1.0
+    cabinet = (rect((c0, ch, c0), (0, 0, c1 - c0), (c1 - c0, 0, 0)) +   # top, faces +y
+               rect((c0, 0, c0), (0, 0, c1 - c0), (0, ch, 0)) +         # x-, faces -x
+               rect((c1, 0, c0), (0, ch, 0), (0, 0, c1 - c0)) +         # x+, faces +x
+               rect((c0, 0, c0), (0, ch, 0), (c1 - c0, 0, 0)) +         # z-, faces -z
+               rect((c0, 0, c1), (c1 - c0, 0, 0), (0, ch, 0)))          # z+, faces +z
+    g.mesh("cabinet", cabinet, grey)
+    g.write(os.path.join(OUT, "cabinet-room.gltf"))
+
+
 def main():
     os.makedirs(OUT, exist_ok=True)
     lit_box()
     exterior_only()
     window_box()
+    cabinet_room()
 
 
 if __name__ == "__main__":

@@ -1,10 +1,11 @@
 #pragma once
-// A reference for Perez skies seen through openings, written for the tests from VALIDATION.md
-// 3.2-3.4 alone, sharing no code with src/sky: the 1990 sky parameters and luminous efficacy,
-// the 1993 luminance distribution as a continuous function of direction, its normalisation to
-// the diffuse horizontal illuminance, and a quadrature of any luminance over a convex cone of
-// directions (the view from a point through a rectangle, clipped by the horizon and by the
-// receiver's plane), accurate to ~1e-9 even with the circumsolar peak inside the cone.
+// A reference for Perez skies seen through openings, written for the tests from the published
+// model alone (Perez et al. 1990 and 1993, with Radiance's constants), sharing no code with
+// src/sky: the 1990 sky parameters and luminous efficacy, the 1993 luminance distribution as a
+// continuous function of direction, its normalisation to the diffuse horizontal illuminance,
+// and a quadrature of any luminance over a convex cone of directions (the view from a point
+// through a rectangle, clipped by the horizon and by the receiver's plane), accurate to ~1e-9
+// even with the circumsolar peak inside the cone.
 //
 // Why the quadrature is done in polar coordinates about the sun: the 1993 indicatrix
 // c exp(d gamma) has a conical cusp at the sun (gamma = 0), which a grid in any other coordinates
@@ -25,10 +26,10 @@ inline constexpr double kPi = 3.14159265358979323846;
 inline constexpr double kDeg = kPi / 180;
 
 // ---------------------------------------------------------------------------------------------
-// The model (VALIDATION.md 3.2-3.4). Where Radiance conditions the published model (Delta raised
-// to 0.2 for 1.065 < epsilon < 2.8, Delta held to [0.01, 0.6] for the coefficient table, negative
-// luminance taken as 0), so does this reference: those are part of the sky dayflux claims to
-// build, and the tests here choose skies whose shape does not hinge on them.
+// The model (Perez et al. 1990 and 1993). Where Radiance conditions the published model (Delta
+// raised to 0.2 for 1.065 < epsilon < 2.8, Delta held to [0.01, 0.6] for the coefficient table,
+// negative luminance taken as 0), so does this reference: those are part of the sky dayflux
+// claims to build, and the tests here choose skies whose shape does not hinge on them.
 
 struct Input {
   double dni = 0, dhi = 0;  // W/m2
@@ -49,7 +50,8 @@ struct Model {
 
 namespace detail {
 
-// VALIDATION 3.3, one row per bin: a1..a4, b1..b4, c1..c4, d1..d4, e1..e4.
+// Perez, Seals and Michalsky 1993, Table 1 (as in gendaylit), one row per bin: a1..a4, b1..b4,
+// c1..c4, d1..d4, e1..e4.
 inline constexpr double kTable[8][20] = {
     {1.3525, -0.2576, -0.2690, -1.4366, -0.7670, 0.0007, 1.2734, -0.1233, 2.8000, 0.6004,
      1.2375, 1.0000, 1.8734, 0.6297, 0.9738, 0.2809, 0.0356, -0.1246, -0.5718, 0.9938},
@@ -68,7 +70,7 @@ inline constexpr double kTable[8][20] = {
     {-1.0500, 0.0289, 0.4260, 0.3590, -0.3250, 0.1156, 0.7781, 0.0025, 31.0625, -14.5000,
      -46.1148, 55.3750, -7.2312, 0.4050, 13.3500, 0.6234, 1.5000, -0.6426, 1.8564, 0.5636},
 };
-// VALIDATION 3.4, Perez 1990 Table 4: a, b, c, d per bin.
+// Perez 1990 Table 4 (diffuse efficacy): a, b, c, d per bin.
 inline constexpr double kDiffuse[8][4] = {
     {97.24, -0.46, 12.00, -8.91},   {107.22, 1.15, 0.59, -3.95},  {104.97, 2.96, -5.53, -8.77},
     {102.39, 5.59, -13.95, -13.90}, {100.71, 5.94, -22.75, -23.74}, {106.42, 3.83, -36.15, -28.83},

@@ -1,5 +1,6 @@
 // makeDaylight: sun position, option validation, and each sky's absolute level against the
-// availability formulas of VALIDATION.md 2.2-2.5 and 3.
+// availability formulas of Moon and Spencer, Radiance's gensky, IES RP-21, the virtual ground and
+// Perez et al. (1990).
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -83,7 +84,7 @@ bool hasDetail(const DaylightConditions& c, const std::string& name) {
   return false;
 }
 
-// K = pi / integral of (L / Lz) cos Z over the hemisphere (VALIDATION.md 2.4).
+// K = pi / integral of (L / Lz) cos Z over the hemisphere (IES RP-21's zenith luminance factor).
 double iesK(const std::string& sky, double altitude_deg) {
   const auto m = makeSkyModel(sky, altitude_deg * kDeg, 0.0);
   return kPi * m->relativeLuminance({0, 0, 1}) / horizontalIntegral(*m);
@@ -92,7 +93,7 @@ double iesK(const std::string& sky, double altitude_deg) {
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
-// IES RP-21 (VALIDATION.md 2.4)
+// IES RP-21-1984
 
 TEST_CASE("daylight: IES extraterrestrial illuminance") {
   CHECK_NEAR(iesExtraterrestrialIlluminance(172), 123265, 0.5);
@@ -147,7 +148,7 @@ TEST_CASE("daylight: iesna-clear from the sun, J = 172: Ekh, Edn, Lz = K Ekh / p
   CHECK_NEAR(c.sun.direct_normal, 91590, 5);
   CHECK_NEAR(c.sun.altitude, 45 * kDeg, 1e-15);
   CHECK_NEAR(c.sun.azimuth, kPi, 1e-15);
-  // VALIDATION: Lz = 0.648 x 13.83 / pi = 2.85 kcd/m2
+  // RP-21: Lz = K Ekh / pi = 0.648 x 13.83 / pi = 2.85 kcd/m2
   CHECK_NEAR(c.sky->zenithLuminance(), 2850, 5);
   CHECK_NEAR(detailOf(c, "zenith_luminance_cd_m2"), c.sky->zenithLuminance(), 1e-9);
   // ground: rho_g (Ekh + Edn sin a) / pi
@@ -185,7 +186,7 @@ TEST_CASE("daylight: iesna-partly-cloudy and iesna-overcast levels") {
 }
 
 // ---------------------------------------------------------------------------------------------
-// gensky zenith luminance (VALIDATION.md 2.2, 2.3)
+// gensky zenith luminance (Radiance's gensky.c)
 
 TEST_CASE("daylight: cie-overcast with a known sun: gensky Lz and E_h = 21.01 sin a + 0.30 klx") {
   const double alts[] = {5, 15, 30, 45, 60, 75, 90};
@@ -202,7 +203,7 @@ TEST_CASE("daylight: cie-overcast with a known sun: gensky Lz and E_h = 21.01 si
                5 * std::sin(alt * kDeg) + 5);
     CHECK_FALSE(c.sun.up);
   }
-  // the table of VALIDATION 2.3 (overcast columns)
+  // the table derived from gensky's formulas (overcast columns)
   struct Row {
     double alt, lz_kcd, eh_klx;
   };
@@ -243,13 +244,13 @@ TEST_CASE("daylight: cie-clear: gensky Lz (T = 2.45) and its horizontal illumina
     double alt, lz_kcd, eh_over_lz_gensky, eh_over_lz_exact;
     double lz_tol = 0.5;  // cd/m2: half a unit of the printed digit
   };
-  // gensky's E_h / Lz (its polynomial normsc) from VALIDATION 2.3, and the exact integral of the
-  // Kittler distribution (our own tanh-sinh quadrature, independent of horizontalIntegral).
+  // gensky's E_h / Lz (its polynomial normsc, tabulated from gensky.c), and the exact integral of
+  // the Kittler distribution (our own tanh-sinh quadrature, independent of horizontalIntegral).
   const Row rows[] = {{15, 0.798, 7.208, 7.2051553},
                       {30, 1.281, 6.381, 6.3942891},
                       {45, 1.941, 4.848, 4.8485281},
                       {60, 3.084, 3.192, 3.1904920},
-                      // The formula gives 6.20648 kcd/m2 at 75 deg; VALIDATION prints 6.207.
+                      // The formula gives 6.20648 kcd/m2 at 75 deg; the table prints 6.207.
                       {75, 6.207, 1.848, 1.8503939, 0.6}};
   for (const Row& r : rows) {
     CAPTURE(r.alt);
@@ -277,7 +278,7 @@ TEST_CASE("daylight: cie-clear: gensky Lz (T = 2.45) and its horizontal illumina
 }
 
 // ---------------------------------------------------------------------------------------------
-// Perez (VALIDATION.md 3)
+// Perez (Perez et al. 1990 and 1993)
 
 TEST_CASE("daylight: perez from --dni/--dhi, worked example 1") {
   DaylightSpec s = withSun("perez", 50, 200);  // Z = 40 deg
@@ -377,7 +378,7 @@ TEST_CASE("daylight: cie:N without a sun, and uniform: 10 klx, no sun unless --d
 }
 
 TEST_CASE("daylight: cie:N with the sun up takes IES RP-21's level and sun for its group") {
-  // No date: the annual-mean extraterrestrial illuminance 127.5 klx (VALIDATION 2.4 formulas).
+  // No date: the annual-mean extraterrestrial illuminance 127.5 klx (IES RP-21 formulas).
   const double a = 40 * kDeg;
   DaylightConditions c = makeDaylight(withSun("cie:12", 40, 180));
   CHECK(c.sky->model().name() == "cie:12");
@@ -420,16 +421,22 @@ TEST_CASE("daylight: sun below the horizon") {
   CHECK_OPTION_ERROR(p, "--sun-altitude");
   p.diffuse_horizontal_lux = 1000;  // perez stays undefined below the horizon
   CHECK_OPTION_ERROR(p, "--sun-altitude");
-  // ... unless told its level; there is no sun either way
+  // ... and so does any sky shaped by the sun, even told its level: a clear sky with the sun
+  // down would light a room at night as by day.
   DaylightSpec s = withSun("iesna-clear", -5, 90);
   s.diffuse_horizontal_lux = 500;
-  DaylightConditions c = makeDaylight(s);
+  CHECK_OPTION_ERROR(s, "--sun-altitude");
+  CHECK_OPTION_ERROR(withSun("cie:12", -5, 90), "--sun-altitude");
+  CHECK_OPTION_ERROR(withSun("cie:7", 0, 90), "--sun-altitude");
+  // Skies that do not depend on the sun work at any sun altitude, at their default or given level.
+  DaylightSpec o = withSun("cie:1", -5, 90);
+  o.diffuse_horizontal_lux = 500;
+  DaylightConditions c = makeDaylight(o);
   CHECK(c.diffuse_horizontal == 500);
   CHECK_FALSE(c.sun.up);
   CHECK_NEAR(c.ground_luminance, 0.2 * 500 / kPi, 1e-9);
   CHECK_NEAR(c.sun.altitude, -5 * kDeg, 1e-15);
-  // skies with a fixed default level work at any sun altitude
-  c = makeDaylight(withSun("cie:12", -5, 90));
+  c = makeDaylight(withSun("cie:5", -5, 90));
   CHECK(c.diffuse_horizontal == 10000);
   CHECK_FALSE(c.sun.up);
   // a direct beam cannot come from below the horizon
@@ -443,7 +450,7 @@ TEST_CASE("daylight: sun below the horizon") {
 // ---------------------------------------------------------------------------------------------
 // Solar position through the SPA
 
-TEST_CASE("daylight: SPA, Golden published case (VALIDATION 1.2)") {
+TEST_CASE("daylight: SPA, Golden published case (Reda and Andreas 2004)") {
   // The published inputs, straight into the SPA.
   SpaInput in;
   in.year = 2003;
@@ -492,7 +499,7 @@ TEST_CASE("daylight: SPA, Golden published case (VALIDATION 1.2)") {
   CHECK_NEAR(e0, 39.872046, 0.03);
 }
 
-TEST_CASE("daylight: SPA vectors at sea level, standard atmosphere (VALIDATION 1.3, solposx)") {
+TEST_CASE("daylight: SPA vectors at sea level, standard atmosphere (solposx)") {
   // These were computed with the same fixed choices as makeDaylight (elevation 0, 101325 Pa,
   // 12 deg C); their delta T of 67 s differs from ours by ~5 s, worth < 1e-4 deg.
   struct Case {
@@ -524,7 +531,9 @@ TEST_CASE("daylight: 24:00 is the end of the day") {
 // Option validation: each class of error is an InputError whose one-line message names the option
 
 TEST_CASE("daylight: out-of-range options") {
-  DaylightSpec s = atPlace("cie:12", 95, 10, 0, 2023, 6, 21, 12, 0);
+  // A sky that does not depend on the sun, so that the places and times that put it below the
+  // horizon are only checked for their form here.
+  DaylightSpec s = atPlace("cie:1", 95, 10, 0, 2023, 6, 21, 12, 0);
   CHECK(errorOf(s) == "option --lat: latitude 95 is outside -90..90");
   s.latitude = -90.5;
   CHECK_OPTION_ERROR(s, "--lat");
@@ -564,7 +573,7 @@ TEST_CASE("daylight: out-of-range options") {
   CHECK(makeDaylight(d).day_of_year == 366);
 
   // times
-  DaylightSpec t = atPlace("cie:12", 45, 10, 0, 2023, 6, 21, 24, 30);
+  DaylightSpec t = atPlace("cie:1", 45, 10, 0, 2023, 6, 21, 24, 30);
   CHECK_OPTION_ERROR(t, "--time");
   t.hour = 25;
   t.minute = 0;
@@ -585,7 +594,7 @@ TEST_CASE("daylight: out-of-range options") {
   CHECK_OPTION_ERROR(withSun("cie:12", 45, -1), "--sun-azimuth");
   CHECK_OPTION_ERROR(withSun("cie:12", 45, INFINITY), "--sun-azimuth");
   CHECK(errorOf(withSun("cie:12", 90, 359.99)).empty());
-  CHECK(errorOf(withSun("cie:12", -90, 0)).empty());
+  CHECK(errorOf(withSun("cie:1", -90, 0)).empty());
 
   // illuminances and irradiances
   DaylightSpec l = withSun("cie:12", 45, 0);
@@ -723,4 +732,23 @@ TEST_CASE("daylight: missing and conflicting options") {
   CHECK_OPTION_ERROR(k, "--sky");
   k.sky = "sunny";
   CHECK_OPTION_ERROR(k, "--sky");
+}
+
+TEST_CASE("daylight: a clear sky at night is refused, naming the sun's altitude, the date and the time") {
+  // --sky cie:12 at 23:00 on 21 December in London: the sun is some 60 degrees down.
+  DaylightSpec s;
+  s.sky = "cie:12";
+  s.sky_given = true;
+  s.latitude = 51.5;
+  s.longitude = -0.12;
+  s.timezone = 0;
+  setDate(s, 2026, 12, 21);
+  s.hour = 23;
+  s.minute = 0;
+  const std::string msg = errorOf(s);
+  CAPTURE(msg);
+  CHECK(msg.find("the sun is at altitude -") != std::string::npos);
+  CHECK(msg.find("2026-12-21 at 23:00") != std::string::npos);
+  CHECK(msg.find("--sky none") != std::string::npos);
+  CHECK(msg.find('\n') == std::string::npos);
 }

@@ -1,5 +1,5 @@
-// EPW weather files (VALIDATION.md 8.3): the synthetic sample in examples/weather, the field
-// layout and missing-value codes, leap years, the sun-position time convention, and one
+// EPW weather files (the EnergyPlus weather format): the synthetic sample in examples/weather,
+// the field layout and missing-value codes, leap years, the sun-position time convention, and one
 // InputError per kind of broken file, each naming the file and the line.
 #include <doctest/doctest.h>
 

@@ -1,4 +1,5 @@
-// Glazing optics against VALIDATION.md section 7 (n = 1.52, Tn = 0.88 unless stated).
+// Glazing optics against the Fresnel equations and Radiance's glass.c (docs/validation.md,
+// Glazing; n = 1.52, Tn = 0.88 unless stated).
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -31,7 +32,7 @@ Glazing glass(double tn, FresnelModel model = FresnelModel::Exact, double ior = 
   return g;
 }
 
-// One row of the VALIDATION.md 7.2 table, as printed.
+// One row of the Fresnel pane table (n = 1.52, Tn = 0.88, tau_n = 0.958415), as printed.
 struct Row {
   double deg, rs, rp, r_exact, r_schlick, t_exact;
   double r_pane;  // not asserted: the pane reflectance is not part of the API
@@ -55,7 +56,7 @@ constexpr Row kTable[] = {
 
 constexpr double kTable4 = 0.00006;  // four printed digits, plus a little
 
-// Radiance glass.c's conversion for n = 1.52 (VALIDATION.md 7.1), with its printed constants.
+// Radiance glass.c's conversion for n = 1.52, with its printed constants.
 double radianceTn(double t) {
   return (std::sqrt(0.8402528435 + 0.0072522239 * t * t) - 0.9166530661) / (0.0036261119 * t);
 }
@@ -117,7 +118,7 @@ TEST_CASE("glazing: preconditions are checked") {
   CHECK_NOTHROW(transmittance(glass(maxNormalTransmittance(1.52)), 0.5));
 }
 
-TEST_CASE("glazing: single-interface reflectances, table 7.2") {
+TEST_CASE("glazing: single-interface reflectances, Fresnel pane table") {
   for (const Row& row : kTable) {
     CAPTURE(row.deg);
     const FresnelReflectance r = fresnelReflectance(cosDeg(row.deg), 1.52);
@@ -137,7 +138,7 @@ TEST_CASE("glazing: single-interface reflectances, table 7.2") {
   CHECK(fresnelReflectance(std::cos(std::atan(1.52)), 1.52).p < 1e-15);
 }
 
-TEST_CASE("glazing: pane transmittance, table 7.2 exact and Schlick columns") {
+TEST_CASE("glazing: pane transmittance, Fresnel pane table's exact and Schlick columns") {
   const Glazing exact = glass(0.88);
   const Glazing schlick = glass(0.88, FresnelModel::Schlick);
   for (const Row& row : kTable) {
@@ -148,16 +149,16 @@ TEST_CASE("glazing: pane transmittance, table 7.2 exact and Schlick columns") {
     CHECK(std::abs(te / 0.88 - row.t_rel) < kTable4);
     CHECK_VALIDATION_ABS(kPane, "Schlick, " + std::to_string(int(row.deg)) + " deg", transmittance(schlick, c),
                          row.t_schlick, kTable4);
-    // VALIDATION's prose bounds Schlick-in-the-pane against the physics by about 0.035, but its
-    // own table puts 80 degrees 0.0375 apart (0.3860 vs 0.4235); 0.04 covers the table.
+    // Schlick-in-the-pane is usually bounded against the physics by about 0.035, but the table
+    // itself puts 80 degrees 0.0375 apart (0.3860 vs 0.4235); 0.04 covers the table.
     CHECK(std::abs(transmittance(schlick, c) - row.t_exact) < 0.04);
   }
-  // The checklist's values.
+  // The values at 60 degrees.
   CHECK(std::abs(transmittance(exact, 0.5) - 0.7999) < kTable4);
   CHECK(std::abs(transmittance(schlick, 0.5) - 0.8208) < kTable4);
 }
 
-TEST_CASE("glazing: non-absorbing pane, table 7.2 no-absorption columns") {
+TEST_CASE("glazing: non-absorbing pane, Fresnel pane table's no-absorption columns") {
   const double t_max = maxNormalTransmittance(1.52);
   const Glazing exact = glass(t_max);
   const Glazing schlick = glass(t_max, FresnelModel::Schlick);
@@ -168,7 +169,7 @@ TEST_CASE("glazing: non-absorbing pane, table 7.2 no-absorption columns") {
     const double c = cosDeg(row.deg);
     CHECK(std::abs(transmittance(exact, c) - row.t_clear) < kTable4);
     CHECK(std::abs(transmittance(schlick, c) - row.t_clear_schlick) < kTable4);
-    // Closed form of 7.1: T_x = (1 - r_x)/(1 + r_x).
+    // The non-absorbing pane's closed form: T_x = (1 - r_x)/(1 + r_x).
     const FresnelReflectance r = fresnelReflectance(c, 1.52);
     const double closed = 0.5 * ((1 - r.s) / (1 + r.s) + (1 - r.p) / (1 + r.p));
     CHECK(std::abs(transmittance(exact, c) - closed) < 1e-12);

@@ -1,5 +1,6 @@
-// glTF loader: geometry, materials and roles (INTERFACE.md section 1) and the refusal of
-// malformed files with one-line messages that name the file and the element (section 4).
+// glTF loader: geometry, materials and roles (docs/scene-conventions.md) and the refusal of
+// malformed files with one-line messages that name the file and the element (README.md's note
+// on bad input).
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -394,10 +395,12 @@ TEST_CASE("gltf: glazing, ior, emissive strength and doubleSided") {
   // Reflectance 1 is clamped to 0.99, with one warning per opaque material (not for glass).
   const Material& white = s.materials[size_t(surfaceNamed(s, "primitive 3").material)];
   checkNear(white.reflectance, {0.99, 0.99, 0.5});
-  CHECK(countWarnings(s, "material 'White'") == 1);
-  CHECK(countWarnings(s, "material 'Lamp'") == 1);
+  CHECK(countWarnings(s, "material 'White': base colour reflectance of 1") == 1);
+  CHECK(countWarnings(s, "material 'Lamp': base colour reflectance of 1") == 1);
   CHECK(countWarnings(s, "material 'Clear'") == 0);
   CHECK(countWarnings(s, "material 'Tinted'") == 0);
+  // Neither gives metallicFactor: by glTF's default of 1 they are metals, treated as matte.
+  CHECK(countWarnings(s, "material 'White': metallic (metallicFactor 1)") == 1);
 }
 
 TEST_CASE("gltf: base colour texture multiplies by its mean linear colour") {
@@ -406,7 +409,7 @@ TEST_CASE("gltf: base colour texture multiplies by its mean linear colour") {
   const double g = srgbToLinear(128.0 / 255.0);
   const glm::dvec3 mean = glm::dvec3(1 + g, 1 + g, 1 + g) / 4.0;  // red, green, blue, grey
   checkNear(s.materials[size_t(s.surfaces[0].material)].reflectance, 0.5 * mean);
-  CHECK(s.warnings.empty());
+  CHECK(countWarnings(s, "base colour texture averaged to its mean") == 1);
 }
 
 TEST_CASE("gltf: an undecodable texture is ignored with a warning") {

@@ -486,6 +486,44 @@ TEST_CASE("images: PNG decodes back to the same pixels") {
   CHECK_THROWS_AS(writePng(path, RgbaImage{}), InternalError);
 }
 
+TEST_CASE("images: the legend's statistics leave out no data, and the PNG's text holds them") {
+  test::TempDir dir("pngtext");
+  // A dark point (a sensor in a cabinet, 0 lux) is marked no data: it must move neither the
+  // minimum nor the mean, nor the automatic range.
+  FloatImage data = singleChannel(3, 2, {100, 200, 0, 300, 400, std::numeric_limits<float>::quiet_NaN()});
+  data.valid = {1, 1, 0, 1, 1, 1};
+  FalseColourOptions o;
+  o.unit = "lux";
+  FalseColourLayout l;
+  const RgbaImage img = falseColour(data, o, &l);
+  CHECK(l.statistics.count == 4);
+  CHECK(l.statistics.no_data == 2);
+  CHECK(l.statistics.min == 100);
+  CHECK(l.statistics.mean == 250);
+  CHECK(l.statistics.max == 400);
+  const std::string path = (dir.path() / "legend.png").string();
+  writePng(path, img);
+  const ImageMetadata expected = {{"dayflux:unit", "lux"},  {"dayflux:count", "4"},
+                                  {"dayflux:no_data", "2"}, {"dayflux:min", "100"},
+                                  {"dayflux:mean", "250"},  {"dayflux:max", "400"}};
+  CHECK(readPngText(path) == expected);
+  // The text chunks leave the picture as it was.
+  int w = 0, h = 0, n = 0;
+  unsigned char* decoded = stbi_load(path.c_str(), &w, &h, &n, 4);
+  REQUIRE(decoded != nullptr);
+  CHECK(std::memcmp(decoded, img.rgba.data(), img.rgba.size()) == 0);
+  stbi_image_free(decoded);
+  // Nothing valid: no numbers, only the counts.
+  data.valid.assign(6, 0);
+  const RgbaImage none = falseColour(data, o);
+  writePng(path, none);
+  CHECK(readPngText(path).size() == 3);
+  RgbaImage bad = img;
+  bad.text = {{"", "empty keyword"}};
+  CHECK_THROWS_AS(writePng(path, bad), InternalError);
+  CHECK_THROWS_AS(readPngText((dir.path() / "missing.png").string()), InputError);
+}
+
 TEST_CASE("images: false colour edge cases") {
   FalseColourOptions o;
   // No valid data at all: still a picture with a legend.

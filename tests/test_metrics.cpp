@@ -1,14 +1,18 @@
-// Annual climate-based metrics (VALIDATION.md 8.1-8.2) on hand-made tables whose results are
-// known exactly: the 8.2 DA/cDA vector, ASE on both sides of 250 h, UDI bins, occupancy, sDA
-// and ASE with area weights, streaming and dense tables agreeing.
+// Annual climate-based metrics (IES LM-83-12, Rogers 2006, Nabil and Mardaljevic 2005) on
+// hand-made tables whose results are known exactly: the DA/cDA vector at sDA's 50 % edge, ASE on
+// both sides of 250 h, UDI bins, occupancy, sDA and ASE with area weights, streaming and dense
+// tables agreeing.
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "annual/epw.h"
 #include "annual/metrics.h"
 #include "core/error.h"
+#include "io/annual_outputs.h"
 
 using namespace dayflux::annual;
 
@@ -67,7 +71,7 @@ TEST_CASE("metrics: stamps from the sample weather file carry its occupancy") {
   CHECK_FALSE(stamps[7].occupied);
 }
 
-TEST_CASE("metrics: VALIDATION 8.2 vector, 1825 h at 300 lx and 1825 h at 299 lx") {
+TEST_CASE("metrics: DA/cDA edge vector, 1825 h at 300 lx and 1825 h at 299 lx") {
   // Sensor 0 is the vector; sensor 1 has one hour fewer at 300 lx (1824, and 1826 at 299).
   const auto year = calendarYear();
   DaylightAccumulator acc(2);
@@ -279,6 +283,75 @@ TEST_CASE("metrics: sDA and ASE weighted by area") {
   CHECK(spatialPercentage({true, false}, std::vector<double>{0, 0}) == 0.0);
   CHECK_THROWS_AS(spatialPercentage({true}, std::vector<double>{1, 2}), dayflux::InternalError);
   CHECK_THROWS_AS(spatialPercentage({true}, std::vector<double>{-1}), dayflux::InternalError);
+}
+
+TEST_CASE("metrics: flagged points are in neither sDA's nor ASE's denominator") {
+  // Points 0 and 2 pass sDA and fail ASE; point 3 is flagged (in a cabinet, say) and would pass
+  // both if it were counted.
+  DaylightAccumulator acc(4);
+  const HourStamp occ{3, 21, 12, true};
+  for (int i = 0; i < 10; ++i) acc.addHour(occ, std::vector<float>{500, 10, 800, 900});
+  const std::vector<bool> counted = {true, true, true, false};
+  CHECK(spatialDaylightAutonomy(acc) == 75.0);
+  CHECK_NEAR(spatialDaylightAutonomy(acc, {}, counted), 200.0 / 3, 1e-12);
+  const std::vector<double> areas = {1, 2, 3, 4};
+  CHECK(spatialDaylightAutonomy(acc, areas, counted) == 400.0 / 6);  // (1 + 3) / (1 + 2 + 3)
+
+  SunExposureOptions opt;
+  opt.hours = 5;
+  SunExposureAccumulator ase(4, opt);
+  for (int i = 0; i < 5; ++i) ase.addHour(occ, std::vector<float>{2000, 0, 2000, 2000});
+  CHECK(annualSunlightExposure(ase) == 75.0);
+  CHECK_NEAR(annualSunlightExposure(ase, {}, counted), 200.0 / 3, 1e-12);
+  // Nothing counted: no grid, 0 %.
+  CHECK(spatialPercentage({true, true}, {}, {false, false}) == 0.0);
+  CHECK_THROWS_AS(spatialPercentage({true}, {}, {true, false}), dayflux::InternalError);
+}
+
+TEST_CASE("metrics: annual.csv, hourly.csv and summary.json agree on the flagged sensors") {
+  AnnualResult r;
+  r.sensors.assign(4, dayflux::Sensor{});
+  DaylightAccumulator acc(4);
+  const HourStamp occ{3, 21, 12, true};
+  for (int i = 0; i < 10; ++i) acc.addHour(occ, std::vector<float>{500, 10, 800, 900});
+  r.daylight = acc.points();
+  r.ase_hours = {0, 0, 0, 7};
+  r.ase_fails = {false, false, false, true};
+  using dayflux::SensorStatus;
+  r.coefficients.status = {SensorStatus::Ok, SensorStatus::Ok, SensorStatus::Ok,
+                           SensorStatus::InsideGeometry};
+  r.epw.records.resize(1);
+  r.hourly = {500, 10, 800, 900};
+
+  std::istringstream csv(dayflux::annualCsv(r));
+  std::string line;
+  std::getline(csv, line);
+  CHECK(line.size() > 7);
+  CHECK(line.substr(line.size() - 7) == ",status");
+  std::vector<std::string> rows;
+  while (std::getline(csv, line)) rows.push_back(line);
+  REQUIRE(rows.size() == 4);
+  CHECK(rows[0].substr(rows[0].size() - 3) == ",ok");
+  // Metrics empty, the reason last: 6 coordinates, 11 empty metrics, the status.
+  CHECK(rows[3] == "0,0,0,0,1,0,,,,,,,,,,,,inside geometry");
+
+  const std::string hourly = dayflux::hourlyCsv(r);
+  CHECK(hourly.substr(hourly.find('\n') + 1) == "1,1,1,500,10,800,\n");
+
+  const auto summary = dayflux::annualSummary(AnnualRequest{}, r);
+  CHECK(summary["metrics"]["sensors"] == 4);
+  CHECK(summary["metrics"]["sensors_counted"] == 3);
+  CHECK_NEAR(summary["metrics"]["mean_da_300_pct"].get<double>(), 200.0 / 3, 1e-9);
+  CHECK(summary["sensors"]["flagged"]["count"] == 1);
+  CHECK(summary["sensors"]["flagged"]["by_reason"]["inside geometry"] == 1);
+  CHECK(summary["sensors"]["flagged"]["by_reason"]["outside the rooms"] == 0);
+  CHECK(summary["sensors"]["flagged"]["indices"] == std::vector<size_t>{3});
+  CHECK(summary["sensors"]["inside_geometry"] == std::vector<size_t>{3});
+
+  // Coefficients that did not classify their sensors flag none.
+  r.coefficients.status.clear();
+  CHECK(dayflux::annualCsv(r).find("inside geometry") == std::string::npos);
+  CHECK(dayflux::annualSummary(AnnualRequest{}, r)["sensors"]["flagged"]["count"] == 0);
 }
 
 TEST_CASE("metrics: options are checked, wrong sizes and NaN are internal errors") {

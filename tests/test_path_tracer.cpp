@@ -1,7 +1,9 @@
 // The Monte Carlo path tracer of tests/path_tracer.h checked on its own, against closed forms
-// that owe nothing to dayflux: sky components under a roof opening (VALIDATION.md 5.2), the
-// energy balance of a closed Lambertian box (6.6), the pane's angular transmittance (7.2), its
-// hemispherical transmittance, and the sky and ground seen by a vertical plane (2.2, 2.5).
+// that owe nothing to dayflux: sky components under a roof opening (the CIE 171:2006 test-case
+// type of docs/validation.md, Daylight through openings), the energy balance of a closed
+// Lambertian box, the pane's angular transmittance (the Fresnel pane table), its hemispherical
+// transmittance, and the sky and ground seen by a vertical plane (Moon and Spencer 1942; a
+// Lambertian ground).
 // Every check is a fixed-seed run, so it is deterministic; tolerances are a few standard
 // errors, and the standard errors themselves are asserted small so the checks mean something.
 #include <doctest/doctest.h>
@@ -16,7 +18,8 @@ namespace {
 using glm::dvec3;
 
 // A black 6 x 6 m room whose ceiling, at height `ceiling`, has a 1 x 1 m unglazed hole at the
-// centre (the room of VALIDATION 5.2; the floor is y = 0).
+// centre (the roof-opening room of docs/validation.md, Daylight through openings; the floor is
+// y = 0).
 mc::Scene roofOpeningRoom(double ceiling) {
   mc::Scene s;
   auto black = [&](dvec3 o, dvec3 u, dvec3 v) {
@@ -54,7 +57,7 @@ void report(const char* what, const mc::Estimate& e, double expected) {
 
 }  // namespace
 
-TEST_CASE("mc tracer: the pane's angular transmittance reproduces the VALIDATION 7.2 table") {
+TEST_CASE("mc tracer: the pane's angular transmittance reproduces the Fresnel pane table") {
   // n = 1.52, Tn = 0.88: the internal transmittance and the "T pane exact" column.
   const mc::Pane pane(0.88, 1.52);
   CHECK(pane.internalTransmittanceAtNormal() == doctest::Approx(0.958415).epsilon(1e-6).scale(0));
@@ -77,7 +80,7 @@ TEST_CASE("mc tracer: the pane's angular transmittance reproduces the VALIDATION
   CHECK(std::fabs(clear_pane(std::cos(75 * mc::kPi / 180)) - 0.6148) <= 0.6e-4);
 }
 
-TEST_CASE("mc tracer: sky component under a 1 x 1 m roof opening in a black room (VALIDATION 5.2)") {
+TEST_CASE("mc tracer: sky component under a 1 x 1 m roof opening in a black room (CIE 171:2006 test-case type)") {
   struct Row {
     double h, uniform, overcast;  // per cent of the unobstructed horizontal illuminance
   };
@@ -110,7 +113,7 @@ TEST_CASE("mc tracer: sky component under a 1 x 1 m roof opening in a black room
 
 TEST_CASE("mc tracer: a closed Lambertian box with one luminous face obeys the energy balance") {
   // Any closed enclosure of uniform reflectance rho lit by flux phi has the area-average
-  // irradiance phi / (A (1 - rho)) (VALIDATION 6.6): each unit of flux is absorbed once in the
+  // irradiance phi / (A (1 - rho)): each unit of flux is absorbed once in the
   // end, after 1 / (1 - rho) arrivals on average. The luminous face reflects too, so rho is
   // uniform over the whole box. Not a cube, so the reflected light is far from uniform.
   const double lx = 3, ly = 2, lz = 4;
@@ -150,9 +153,9 @@ TEST_CASE("mc tracer: a closed Lambertian box with one luminous face obeys the e
 TEST_CASE("mc tracer: diffuse light through glass takes the hemispherical transmittance") {
   // A horizontal point 1 m under a 200 x 200 m pane under a uniform sky sees the sky through
   // the glass at every angle, weighted by cos: E / E_h is the pane's hemispherical transmittance,
-  // 0.8056 for n = 1.52, Tn = 0.88 (VALIDATION 7.2), not its normal transmittance 0.88. The
-  // part of the hemisphere the pane misses (beyond 89.4 degrees) carries ~1e-4 of the light and
-  // almost none of it passes such glass.
+  // 0.8056 for n = 1.52, Tn = 0.88 (the Fresnel pane, integrated), not its normal transmittance
+  // 0.88. The part of the hemisphere the pane misses (beyond 89.4 degrees) carries ~1e-4 of the
+  // light and almost none of it passes such glass.
   const mc::Pane pane(0.88, 1.52);
   mc::Scene s;
   mc::Quad q;
@@ -170,8 +173,8 @@ TEST_CASE("mc tracer: diffuse light through glass takes the hemispherical transm
 }
 
 TEST_CASE("mc tracer: a vertical plane in the open sees half the sky and half the ground") {
-  // Nothing around: E_v = E_h/2 (uniform) or 0.39618 E_h (Moon & Spencer, VALIDATION 2.2) from
-  // the sky, plus rho_g E_h / 2 from the ground (2.5).
+  // Nothing around: E_v = E_h/2 (uniform) or 0.39618 E_h (Moon and Spencer 1942) from the sky,
+  // plus rho_g E_h / 2 from a Lambertian ground of luminance rho_g E_h / pi.
   const mc::Scene empty;
   const double rho_g = 0.2;
   const mc::Estimate u = mc::illuminance(empty, {mc::SkyModel::Uniform, 10000, rho_g}, {0, 0, 0},

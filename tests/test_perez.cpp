@@ -1,5 +1,7 @@
 // Perez 1990 sky parameters / luminous efficacy and the Perez 1993 luminance model against the
-// worked examples of VALIDATION.md 3.5 (and the bins, conditioning and limits of 3.2-3.4).
+// four worked examples computed from the published formulas as Radiance's gendaylit applies them
+// (and the bins, conditioning and limits of Perez et al. 1990 and 1993, as gendaylit and gendaymtx
+// implement them).
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -19,7 +21,7 @@ struct Example {
   double dni, dhi, zenith_deg;
   int day;
   double dew_point;
-  // expected (VALIDATION.md 3.5), to the printed digits
+  // expected (the worked examples), to the printed digits
   double m, e0, delta, epsilon;
   int bin;
   double a, b, c, d, e;
@@ -30,7 +32,7 @@ struct Example {
   double integral_ref;
 };
 
-// Cases in the order of VALIDATION.md 3.5.
+// The worked examples: clearness bins 7, 1, 4 and 8.
 const Example kExamples[] = {
     {600, 120, 40, 172, 11, 1.30368, 0.967443, 0.11829, 4.69219, 7, -0.96810, -0.21749, 15.49879,
      -3.91514, 0.61336, 2.0037, 134.851, 102.755, 16182, 61653, 0.52351, 2.42697, 3491,
@@ -47,7 +49,7 @@ const Example kExamples[] = {
 
 }  // namespace
 
-TEST_CASE("perez: VALIDATION 3.5 worked examples, every intermediate value") {
+TEST_CASE("perez: worked examples (Perez 1990, 1993 as in gendaylit), every intermediate value") {
   for (const Example& x : kExamples) {
     CAPTURE(x.dni);
     CAPTURE(x.dhi);
@@ -77,9 +79,9 @@ TEST_CASE("perez: VALIDATION 3.5 worked examples, every intermediate value") {
     const PerezSky sky(p.coefficients, kPi / 2 - x.zenith_deg * kDeg, 1.234);
     const double integral = horizontalIntegral(sky);
     CHECK_NEAR(p.integral, integral, 1e-12);
-    // VALIDATION prints 2.42697, 5.40726, 4.22242, 2.16052: its quadrature runs 0.4..0.5e-5
-    // (relative) high against ours and against the independent reference below, so the printed
-    // values hold to 3e-5, the reference to 1e-6.
+    // The worked examples print 2.42697, 5.40726, 4.22242, 2.16052: their quadrature runs
+    // 0.4..0.5e-5 (relative) high against ours and against the independent reference below, so the
+    // printed values hold to 3e-5, the reference to 1e-6.
     CHECK_NEAR(integral, x.integral, 3e-5);
     CHECK_NEAR(integral, x.integral_ref, 1e-6);
     CHECK_NEAR(sky.relativeLuminance({0, 0, 1}), x.lv_zenith, 5e-6);
@@ -90,7 +92,8 @@ TEST_CASE("perez: VALIDATION 3.5 worked examples, every intermediate value") {
 }
 
 TEST_CASE("perez: worked examples' global efficacy and eq. 9 zenith luminance are consistent") {
-  // No printed references: check the formulas of VALIDATION 3.4 by hand for example 1 (bin 7).
+  // No printed references: check the efficacy formulas of Perez et al. 1990 (Table 4) by hand
+  // for example 1 (bin 7).
   const double z = 40 * kDeg;
   const PerezParameters p = perezFromIrradiance(600, 120, z, 172, 11);
   const double w = std::exp(0.07 * 11 - 0.075);
@@ -180,7 +183,7 @@ TEST_CASE("perez: Radiance's brightness conditioning and range") {
   CHECK(p.k_diffuse == eff.diffuse);
 }
 
-TEST_CASE("perez: sky parameter formulas of VALIDATION 3.2") {
+TEST_CASE("perez: sky parameter formulas of Perez et al. 1990") {
   // Kasten 1966 at the zenith and the horizon
   CHECK_NEAR(kastenAirMass(0), 1 / (1 + 0.15 * std::pow(93.885, -1.253)), 1e-12);
   CHECK(std::isfinite(kastenAirMass(kPi / 2)));
@@ -236,7 +239,7 @@ TEST_CASE("perez: PerezSky is finite and non-negative to the horizon and below")
 
 TEST_CASE("perez: negative fitted luminance is returned as zero") {
   // Bin 6 at Delta 0.05, Z = 20 deg: a = -1.069, b = -0.032, so the gradation is negative at
-  // the zenith (VALIDATION's coefficient table evaluated directly).
+  // the zenith (Perez, Seals and Michalsky 1993, Table 1, evaluated directly).
   const PerezCoefficients k = perezCoefficients(6, 20 * kDeg, 0.05);
   CHECK(1 + k.a * std::exp(k.b) < 0);
   CHECK(perezRelativeLuminance(k, 1.0, 20 * kDeg) == 0.0);

@@ -1,6 +1,6 @@
-// Sky luminance distributions against VALIDATION.md section 2: the colour-science vectors, the
-// Dv/Lz and IESNA K tables, and the closed forms. horizontalIntegral() is checked against an
-// independent, much finer quadrature written here in coordinates centred on the sun.
+// Sky luminance distributions (docs/validation.md, Sky models): the colour-science vectors, the
+// ISO 15469 Dv/Lz and IES RP-21 K tables, and the closed forms. horizontalIntegral() is checked
+// against an independent, much finer quadrature written here in coordinates centred on the sun.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -160,7 +160,7 @@ const std::vector<std::string> kAllNames = [] {
 
 }  // namespace
 
-TEST_CASE("CIE general sky: colour-science vectors (VALIDATION 2.1)") {
+TEST_CASE("CIE general sky: colour-science vectors (ISO 15469 / CIE S 011)") {
   CHECK(cieGradation(cieSkyParameters(1), 1.0) == doctest::Approx(2.9863412).epsilon(1e-7).scale(0));
   const CieSkyParameters indic{0, 0, 10, -3, 0.45};
   CHECK(cieIndicatrix(indic, 30 * kDeg) == doctest::Approx(3.32646285329632).epsilon(1e-13).scale(0));
@@ -203,7 +203,7 @@ TEST_CASE("CIE general sky: ISO parameter table, not the variants") {
   CHECK_THROWS_AS(cieSkyParameters(16), dayflux::InternalError);
 }
 
-TEST_CASE("CIE general sky: Dv/Lz table for all 15 types (VALIDATION 2.1)") {
+TEST_CASE("CIE general sky: Dv/Lz table for all 15 types (ISO 15469:2004)") {
   const double alts[7] = {0, 15, 30, 45, 60, 75, 90};
   const double table[15][7] = {
       {2.450, 2.450, 2.450, 2.450, 2.450, 2.450, 2.450},
@@ -237,7 +237,7 @@ TEST_CASE("CIE general sky: Dv/Lz table for all 15 types (VALIDATION 2.1)") {
 
 TEST_CASE("horizontalIntegral: closed forms") {
   CHECK(horizontalIntegral(*makeSkyModel("uniform", 0, 0)) == doctest::Approx(kPi).epsilon(1e-13).scale(0));
-  // Moon & Spencer: E_h / Lz = 7 pi / 9 (VALIDATION 2.2).
+  // Moon & Spencer: E_h / Lz = 7 pi / 9 (Moon and Spencer 1942).
   for (const char* name : {"cie-overcast", "iesna-overcast"}) {
     const auto m = makeSkyModel(name, 0.3, 1);
     CHECK(m->relativeLuminance({0, 0, 1}) == doctest::Approx(1.0).epsilon(1e-15).scale(0));
@@ -269,7 +269,7 @@ TEST_CASE("horizontalIntegral: circumsolar peaks against a much finer quadrature
     }
 }
 
-TEST_CASE("Moon-Spencer and uniform: vertical illuminance (VALIDATION 2.2)") {
+TEST_CASE("Moon-Spencer and uniform: vertical illuminance (Moon and Spencer 1942)") {
   const auto ms = makeSkyModel("cie-overcast", 0, 0);
   const auto lum = [&](const Enu& d) { return ms->relativeLuminance(d); };
   for (double facing : {0.0, 90.0, 225.0}) {
@@ -289,7 +289,7 @@ TEST_CASE("Moon-Spencer and uniform: vertical illuminance (VALIDATION 2.2)") {
   CHECK(std::abs(ev1 / horizontalIntegral(*t1) - 0.37918) <= 0.000005);
 }
 
-TEST_CASE("CIE clear sky (Kittler, VALIDATION 2.3)") {
+TEST_CASE("CIE clear sky (Kittler 1967, CIE 1973)") {
   // The formula, written out here, for a few directions.
   const double sun_alt = 35 * kDeg, sun_az = 160 * kDeg;
   const auto clear = makeSkyModel("cie-clear", sun_alt, sun_az);
@@ -318,7 +318,7 @@ TEST_CASE("CIE clear sky (Kittler, VALIDATION 2.3)") {
   }
 }
 
-TEST_CASE("IESNA skies: K = pi / (Dv/Lz) tables (VALIDATION 2.4)") {
+TEST_CASE("IESNA skies: K = pi / (Dv/Lz) tables (IES RP-21)") {
   const double k_clear[19] = {0.452, 0.440, 0.435, 0.436, 0.446, 0.464, 0.491, 0.530, 0.581, 0.648,
                               0.734, 0.844, 0.985, 1.165, 1.398, 1.698, 2.086, 2.591, 3.248};
   const double k_partly[19] = {0.632, 0.636, 0.644, 0.656, 0.672, 0.694, 0.723, 0.758, 0.802, 0.854,

@@ -1,6 +1,6 @@
-// NREL SPA against the published vectors of VALIDATION.md section 1 (1.2 and 1.3). Every
-// expected number below is quoted from there (or, where marked, from pvlib's own test suite);
-// none was produced by this implementation.
+// NREL SPA against published vectors: the Golden worked example of Reda and Andreas (2004), as
+// pvlib's tests print it, and further vectors from the test suites of pvlib and solposx. Every
+// expected number below is quoted from those; none was produced by this implementation.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -158,7 +158,7 @@ TEST_CASE("SPA Golden, next day, with pvlib's delta T of 64.5 s") {
   CHECK_NEAR(r.azimuth, 194.311132, printed(6));
   CHECK_NEAR(r.e, 39.521740, printed(6));
 
-  // VALIDATION's own port with delta T 67 s [derived there]: the two sets differ by a few 1e-6,
+  // A line-by-line port of pvlib's spa.py with delta T 67 s: the two sets differ by a few 1e-6,
   // so this also shows delta T reaching the result.
   in.delta_t = 67;
   const SpaResult r67 = computeSpa(in);
@@ -253,7 +253,8 @@ TEST_CASE("SPA solposx vectors: north pole, Sun below the refraction limit") {
 }
 
 TEST_CASE("Delta T polynomial") {
-  // VALIDATION.md 1.1: pvlib's fallback gives 64.51 s for October 2003.
+  // pvlib's fallback (the Espenak and Meeus polynomial of calculate_deltat) gives 64.51 s for
+  // October 2003.
   CHECK_NEAR(estimateDeltaT(2003, 10), 64.51, 0.02);
 
   // Values printed in pvlib's tests/test_spa.py (test_calculate_deltat), three decimals checked

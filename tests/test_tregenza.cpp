@@ -1,4 +1,4 @@
-// Tregenza and Reinhart sky patches against VALIDATION.md section 4.
+// Tregenza and Reinhart sky patches against Tregenza (1987) and Radiance's reinhart.cal.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -36,7 +36,7 @@ std::shared_ptr<const SkyModel> model(const char* name, double alt = 0.4, double
 
 }  // namespace
 
-TEST_CASE("Tregenza: 145 patches cover the hemisphere exactly (VALIDATION 4.1)") {
+TEST_CASE("Tregenza: 145 patches cover the hemisphere exactly (Tregenza 1987)") {
   const std::vector<SkyPatch>& p = tregenzaPatches();
   REQUIRE(p.size() == 145);
   double omega = 0, omega_cos = 0;
@@ -94,7 +94,7 @@ TEST_CASE("Tregenza: 145 patches cover the hemisphere exactly (VALIDATION 4.1)")
   CHECK(p[144].solid_angle_cos ==
         doctest::Approx(kPi * std::cos(84 * kDeg) * std::cos(84 * kDeg)).epsilon(1e-13).scale(0));
 
-  // Centre-sampled sums (VALIDATION 4.1): sum omega sin(alt_centre) = 3.15880 and gendaylit's
+  // Centre-sampled sums: sum omega sin(alt_centre) = 3.15880 and gendaylit's
   // sum (2 pi / 145) cos(zeta_centre) = 3.15716, both above pi.
   double centre_sum = 0, equal_area = 0;
   for (const SkyPatch& q : p) {
@@ -105,7 +105,7 @@ TEST_CASE("Tregenza: 145 patches cover the hemisphere exactly (VALIDATION 4.1)")
   CHECK(std::abs(equal_area - 3.15716) <= 5e-6);
 }
 
-TEST_CASE("Reinhart MF:n (VALIDATION 4.2)") {
+TEST_CASE("Reinhart MF:n subdivisions (reinhart.cal)") {
   struct Case {
     int mf;
     size_t count;

@@ -76,7 +76,7 @@ void readGlb(const std::string& path, ResultFiles& r) {
     if (e.IsNumber()) r.exposure = e.GetNumberAsDouble();
   }
   if (!(r.exposure > 0) || !std::isfinite(r.exposure)) r.exposure = 1;
-  if (model.meshes.empty()) diag.fail("", "no mesh: not a dayflux mesh.glb (INTERFACE.md section 3)");
+  if (model.meshes.empty()) diag.fail("", "no mesh: not a dayflux mesh.glb (see README.md, Results)");
 
   DisplayMesh& d = r.mesh;
   // Opaque primitives first (one index range), then windows; openings are holes.
@@ -213,6 +213,8 @@ std::vector<SensorValue> readSensorsCsv(const std::string& path) {
     std::stringstream s(line);
     for (std::string x; std::getline(s, x, ',');) f.push_back(x);
     if (!line.empty() && line.back() == ',') f.push_back("");
+    // A flagged sensor (trailing status other than "ok") has no reading to show.
+    if (f.size() > 8 && f[8] != "ok") continue;
     auto value = [&](size_t i) {
       char* end = nullptr;
       const double v = i < f.size() ? std::strtod(f[i].c_str(), &end) : 0;

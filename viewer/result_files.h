@@ -1,5 +1,5 @@
 #pragma once
-// A solve's result as the viewer reads it back (INTERFACE.md sections 3 and 5): RESULT is a
+// A solve's result as the viewer reads it back (README.md, Results and The viewer): RESULT is a
 // --out directory or its mesh.glb. mesh.glb (layout documented in io/mesh_glb.h) gives the mesh
 // with luminance and illuminance per vertex and the automatic exposure; summary.json, when
 // beside it, the sky and sun (drawn behind the windows) and the scene's path; sensors.csv the
@@ -43,7 +43,7 @@ struct ResultFiles {
 // malformed. A missing summary.json or sensors.csv is not an error.
 ResultFiles loadResult(const std::string& path);
 
-// Reads sensors.csv (INTERFACE.md section 3).
+// Reads sensors.csv (README.md, Results).
 std::vector<SensorValue> readSensorsCsv(const std::string& path);
 
 }  // namespace dayflux::viewer

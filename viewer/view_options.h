@@ -1,5 +1,5 @@
 #pragma once
-// The command line of dayflux-view (INTERFACE.md section 5), parsed into ViewerOptions. Pure,
+// The command line of dayflux-view (README.md, The viewer), parsed into ViewerOptions. Pure,
 // like the solver's parser, so the tests reach it; bad input throws InputError (exit 2).
 #include <optional>
 #include <string>

@@ -1,9 +1,12 @@
 #include "annual/annual_run.h"
 
+#include "daylight/model_input.h"
+
 #include <cmath>
 
 #include "core/error.h"
 #include "io/pts.h"
+#include "io/sensor_status.h"
 #include "scene/gltf_loader.h"
 #include "sky/perez.h"
 #include "sky/solar_position.h"
@@ -69,12 +72,15 @@ AnnualResult runAnnual(const AnnualRequest& request, Progress& progress) {
   }
   result.epw = readEpw(request.epw_path);
   const Epw& epw = result.epw;
-  if (!request.solve.sensors_file.empty()) result.sensors = readPts(request.solve.sensors_file);
-  result.pts_count = result.sensors.size();
+  if (!request.solve.sensors_file.empty()) readPts(request.solve.sensors_file);
 
   progress.begin("loading " + request.solve.scene_path);
   result.scene = loadGltf(request.solve.scene_path);
+  toSceneFrame(result.scene, request.solve.units_to_metres, request.solve.up_axis);
   progress.end();
+  result.model = checkForRun(result.scene, request.solve, result.warnings);
+  result.sensors = readSensorsFor(request.solve, result.model);
+  result.pts_count = result.sensors.size();
   const bool transitions = result.scene.triangleCount(Role::Window) + result.scene.triangleCount(Role::Opening) > 0;
   if (!transitions || result.scene.triangleCount(Role::Interior) == 0) {
     throw InputError(request.solve.scene_path, "",
@@ -153,6 +159,14 @@ AnnualResult runAnnual(const AnnualRequest& request, Progress& progress) {
   creq.sun_directions = sun_directions;
   result.coefficients = computeCoefficients(result.scene, result.sensors, creq, progress);
   result.coefficient_seconds = coefficient_clock.seconds();
+  auto& status = result.coefficients.status;
+  for (size_t i = 0; i < result.sensors.size(); ++i) {
+    status.push_back(classifySensor(result.sensors[i], result.coefficients.surroundings[i], result.model));
+  }
+  for (const auto& w : flaggedSensorWarnings(result.scene, result.sensors, result.coefficients.surroundings, status)) {
+    if (request.solve.strict) throw InputError(request.solve.scene_path, "", w + " (an error with --strict)");
+    result.warnings.push_back(w);
+  }
 
   // ---- the hours through the coefficients ----
   Stopwatch hourly_clock;
@@ -187,8 +201,12 @@ AnnualResult runAnnual(const AnnualRequest& request, Progress& progress) {
   result.daylight = daylight.points();
   for (size_t s = 0; s < result.sensors.size(); ++s) result.ase_hours.push_back(exposure.hoursAbove(s));
   result.ase_fails = exposure.failing();
-  result.sda = spatialDaylightAutonomy(daylight);
-  result.ase = annualSunlightExposure(exposure);
+  // Flagged sensors (in a cabinet, outside the rooms) are not part of the grid the spatial
+  // metrics describe: left out of the denominators, as they are out of every other statistic.
+  const std::vector<bool> counted =
+      countedSensors(sensorStatus(result.coefficients, result.sensors.size()));
+  result.sda = spatialDaylightAutonomy(daylight, {}, counted);
+  result.ase = annualSunlightExposure(exposure, {}, counted);
   result.occupied_hours = daylight.occupiedHours();
   result.occupied_dark_hours = daylight.darkOccupiedHours();
   result.total_seconds = total_clock.seconds();

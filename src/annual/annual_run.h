@@ -27,6 +27,7 @@ struct AnnualRequest {
 
 struct AnnualResult {
   Scene scene;
+  ModelReport model;  // the model check
   Epw epw;
   std::vector<Sensor> sensors;
   size_t pts_count = 0;

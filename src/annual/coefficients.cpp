@@ -432,7 +432,8 @@ Coefficients computeCoefficients(const Scene& scene_in, const std::vector<Sensor
       ++out.hemicubes;
       bool through = false;
       for (uint32_t id : ids) through = through || (items.isElement(id) && isTransition(mesh.elements[id - 1].role));
-      const bool outdoors = surroundingsOf(items, layout, ids, sensor.position).outdoors();
+      out.surroundings.push_back(surroundingsOf(items, layout, ids, sensor.position));
+      const bool outdoors = out.surroundings.back().outdoors();
       // The same fine cells as a point-in-time solve's sensors, where thin occluders stand in
       // front of the windows; looked beyond with the same fine cells.
       refineOverTransitions(items, layout, sensor.position, frame, kSensorRefinement,

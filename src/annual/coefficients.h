@@ -41,6 +41,10 @@ struct Coefficients {
   // CoefficientRequest::sun_directions (cos x glazing transmittance x visibility): sensors x
   // directions.
   std::vector<float> direct;
+  // Per sensor: what its reading is worth (radiosity/sensors.h). A flagged sensor is left out of
+  // every annual metric and shown as no data.
+  std::vector<SensorStatus> status;
+  std::vector<SensorSurroundings> surroundings;  // per sensor, what its hemicube showed
   std::vector<StageTime> timings;
   size_t elements = 0, window_elements = 0, hemicubes = 0, projections = 0;
   gl::ContextInfo gl;

@@ -20,8 +20,8 @@ constexpr int kRecordFields = 35;
 constexpr int kLocationFields = 10;  // "LOCATION" + nine values
 constexpr int kHeaderLines = 8;
 
-// Missing-value codes of the EPW data dictionary (VALIDATION.md 8.3). They are compared as
-// numbers so that "9999.0" counts as well as "9999".
+// Missing-value codes of the EPW data dictionary (EnergyPlus weather format). They are
+// compared as numbers so that "9999.0" counts as well as "9999".
 constexpr double kMissingTemperature = 99.9;
 constexpr double kMissingRadiation = 9999;
 constexpr double kMissingIlluminance = 999999;

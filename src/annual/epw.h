@@ -1,7 +1,7 @@
 #pragma once
 // EnergyPlus weather (EPW) files: the LOCATION header and the hourly records a climate-based
-// daylight run needs (VALIDATION.md 8.3). Only complete, hourly, single-period years are read:
-// 8760 records, or 8784 when the data contain 29 February.
+// daylight run needs (the EnergyPlus weather format). Only complete, hourly, single-period years
+// are read: 8760 records, or 8784 when the data contain 29 February.
 //
 // Timing: the record labelled hour h (1..24) holds what accumulated over the *preceding* hour,
 // h-1 .. h local standard time (no daylight saving time), so the sun belongs at h - 0.5

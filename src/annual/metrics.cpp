@@ -144,7 +144,7 @@ PointDaylight DaylightAccumulator::point(std::size_t sensor) const {
   p.udi_supplementary = percent(c.band[1], n);
   p.udi_autonomous = percent(double(c.band[2]) + c.band[3], n);
   // Decided on the integers: count / n >= target / 100 <=> 100 count >= target n. This keeps
-  // the VALIDATION 8.2 edge (1825 of 3650 hours, exactly 50 %) out of floating-point doubt.
+  // the sDA edge (1825 of 3650 hours, exactly 50 %) out of floating-point doubt.
   p.passes_sda = n > 0 && 100.0 * static_cast<double>(c.da) >= options_.sda_target * static_cast<double>(n);
   return p;
 }
@@ -208,28 +208,32 @@ std::vector<bool> SunExposureAccumulator::failing() const {
 
 // ---- spatial ----
 
-double spatialPercentage(const std::vector<bool>& flags, std::span<const double> areas) {
-  if (areas.empty()) {
-    if (flags.empty()) return 0.0;
-    const auto set = std::count(flags.begin(), flags.end(), true);
-    return 100.0 * static_cast<double>(set) / static_cast<double>(flags.size());
-  }
-  DAYFLUX_CHECK_EQ(areas.size(), flags.size());
+double spatialPercentage(const std::vector<bool>& flags, std::span<const double> areas,
+                         const std::vector<bool>& counted) {
+  if (!areas.empty()) DAYFLUX_CHECK_EQ(areas.size(), flags.size());
+  if (!counted.empty()) DAYFLUX_CHECK_EQ(counted.size(), flags.size());
   double total = 0, set = 0;
   for (std::size_t i = 0; i < flags.size(); ++i) {
-    DAYFLUX_CHECK(std::isfinite(areas[i]) && areas[i] >= 0);
-    total += areas[i];
-    if (flags[i]) set += areas[i];
+    if (!counted.empty() && !counted[i]) continue;
+    double weight = 1;
+    if (!areas.empty()) {
+      DAYFLUX_CHECK(std::isfinite(areas[i]) && areas[i] >= 0);
+      weight = areas[i];
+    }
+    total += weight;
+    if (flags[i]) set += weight;
   }
   return total > 0 ? 100.0 * set / total : 0.0;
 }
 
-double spatialDaylightAutonomy(const DaylightAccumulator& acc, std::span<const double> areas) {
-  return spatialPercentage(acc.passesSda(), areas);
+double spatialDaylightAutonomy(const DaylightAccumulator& acc, std::span<const double> areas,
+                               const std::vector<bool>& counted) {
+  return spatialPercentage(acc.passesSda(), areas, counted);
 }
 
-double annualSunlightExposure(const SunExposureAccumulator& acc, std::span<const double> areas) {
-  return spatialPercentage(acc.failing(), areas);
+double annualSunlightExposure(const SunExposureAccumulator& acc, std::span<const double> areas,
+                              const std::vector<bool>& counted) {
+  return spatialPercentage(acc.failing(), areas, counted);
 }
 
 // ---- dense tables ----

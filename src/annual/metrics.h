@@ -1,6 +1,7 @@
 #pragma once
-// Climate-based daylight metrics from hourly sensor illuminances (VALIDATION.md 8.1-8.2): DA,
-// cDA, UDI per point; sDA and ASE over a grid.
+// Climate-based daylight metrics from hourly sensor illuminances (docs/method.md, Annual runs;
+// IES LM-83-12, Rogers 2006, Nabil and Mardaljevic 2005): DA, cDA, UDI per point; sDA and ASE
+// over a grid.
 //
 // The hourly table (sensors x hours) of an annual run can be large, so the metrics are
 // accumulators fed one hour at a time: per sensor they keep a few counters and never the
@@ -118,7 +119,7 @@ class DaylightAccumulator {
 
 // ---- ASE ----
 
-// LM-83 is usually quoted as "more than 250 hours" (VALIDATION.md 8.1, 9 item 10, unconfirmed);
+// LM-83 is usually quoted as "more than 250 hours" (IES LM-83-12; the wording is unconfirmed);
 // honeybee-radiance-postprocess fails a point at 250 or more (its ase_array2d used "more than"
 // in earlier versions). AtLeast is the default so results match honeybee/LEED tools.
 enum class AseHours { AtLeast, MoreThan };
@@ -155,12 +156,17 @@ class SunExposureAccumulator {
 // ---- spatial ----
 
 // Percentage (0..100) of the points whose flag is set, or of their area where `areas` (one per
-// point, >= 0) is given. 0 for no points or zero total area.
-double spatialPercentage(const std::vector<bool>& flags, std::span<const double> areas = {});
-// sDA300/50%: share of points (area) with DA >= target.
-double spatialDaylightAutonomy(const DaylightAccumulator& acc, std::span<const double> areas = {});
-// ASE1000,250h: share of points (area) that fail.
-double annualSunlightExposure(const SunExposureAccumulator& acc, std::span<const double> areas = {});
+// point, >= 0) is given. 0 for no points or zero total area. `counted` (one per point; empty:
+// all) says which points are in the grid at all: a flagged sensor (radiosity/sensors.h) is not,
+// so it is in neither the numerator nor the denominator.
+double spatialPercentage(const std::vector<bool>& flags, std::span<const double> areas = {},
+                         const std::vector<bool>& counted = {});
+// sDA300/50%: share of the counted points (area) with DA >= target.
+double spatialDaylightAutonomy(const DaylightAccumulator& acc, std::span<const double> areas = {},
+                               const std::vector<bool>& counted = {});
+// ASE1000,250h: share of the counted points (area) that fail.
+double annualSunlightExposure(const SunExposureAccumulator& acc, std::span<const double> areas = {},
+                              const std::vector<bool>& counted = {});
 
 // ---- dense tables ----
 

@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "cmd/estimate.h"
+#include "cmd/solve_command.h"
 #include "io/annual_outputs.h"
 #include "io/output_files.h"
 
@@ -10,6 +12,7 @@ namespace dayflux::cli {
 int runAnnualCommand(const AnnualCommand& command) {
   Progress progress(command.quiet);
   OutputFiles out(command.out_dir);
+  if (!command.quiet) announceLongRun(estimateAnnual(command.request), progress);
   const annual::AnnualResult result = annual::runAnnual(command.request, progress);
   out.write("annual.csv", annualCsv(result));
   if (command.request.hourly) out.write("hourly.csv", hourlyCsv(result));
@@ -19,8 +22,8 @@ int runAnnualCommand(const AnnualCommand& command) {
   summary["files"] = files;
   out.write("summary.json", summary.dump(2) + "\n");
   out.commit();
+  printWarnings(result.warnings);
   if (!command.quiet) {
-    for (const auto& w : result.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     std::fprintf(stderr,
                  "done in %.2fs (coefficients %.2fs, %lld daylit hours %.2fs): sDA300/50%% %.1f %%, "
                  "ASE1000,250h %.1f %% -> %s\n",

@@ -1,7 +1,8 @@
 #pragma once
-// The command line of `dayflux solve` (INTERFACE.md section 2) and `dayflux annual`, parsed into
-// their requests.
-// Parsing is a pure function of the arguments so it can be tested and fuzzed on its own.
+// The command line of `dayflux solve`, `dayflux annual` and `dayflux check` (README.md, Command
+// line), parsed into their requests.
+// Parsing is a pure function of the arguments so it can be tested and fuzzed on its own: it
+// prints nothing, and help or usage comes back as text for main to print.
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,22 +35,44 @@ struct AnnualCommand {
   ImageOptions images;
 };
 
-enum class Action { Solve, Annual, Help, Version };
-
-struct Parsed {
-  Action action = Action::Help;
-  SolveCommand solve;
-  AnnualCommand annual;  // for Action::Annual (its request.solve holds the shared options)
+// `dayflux check`: the scene, sensor, sky and accuracy options of solve; writes no files.
+struct CheckCommand {
+  SolveRequest request;
+  bool quiet = false;
 };
 
-// args excludes the program name: {"solve", "room.gltf", "--sky", "none", ...}. Throws
-// InputError("option --x", "", what) (or naming the argument) for anything malformed.
+enum class Action {
+  Solve,
+  Annual,
+  Check,
+  Help,     // Parsed::text to stdout, exit 0
+  Version,  // Parsed::text to stdout, exit 0
+  Usage,    // no arguments at all: Parsed::text to stderr, exit 2
+};
+
+struct Parsed {
+  Action action = Action::Usage;
+  SolveCommand solve;
+  AnnualCommand annual;  // for Action::Annual (its request.solve holds the shared options)
+  CheckCommand check;
+  std::string text;      // for Help, Version and Usage
+};
+
+// args excludes the program name: {"solve", "room.gltf", "--sky", "none", ...}. Both
+// `--option value` and `--option=value` are accepted. Throws InputError("option --x", "", what)
+// (or naming the argument) for anything malformed, always one line.
 Parsed parseArguments(const std::vector<std::string>& args);
 
-std::string helpText();
+// The overview of every command (`dayflux --help`), or one command's options ("solve",
+// "annual", "check"), grouped, each with its unit and default.
+std::string helpText(const std::string& command = "");
 
 // Parsers of the option value forms, exposed for the tests.
 double parseNumber(const std::string& text, const std::string& option);
 std::optional<ViewSpec> parseView(const std::string& text, const std::string& option);
+
+// Optimal-string-alignment edit distance (a transposition counts as one edit, so --gird is one
+// edit from --grid); exposed for the tests of the suggestions.
+size_t editDistance(const std::string& a, const std::string& b);
 
 }  // namespace dayflux::cli

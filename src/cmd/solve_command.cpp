@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "cmd/estimate.h"
 #include "io/output_files.h"
 #include "io/mesh_glb.h"
 #include "io/results.h"
@@ -9,10 +10,20 @@
 
 namespace dayflux::cli {
 
+void announceLongRun(const std::optional<RunEstimate>& estimate, Progress& progress) {
+  if (estimate && estimate->seconds > kAnnounceSeconds) progress.message(describeEstimate(*estimate));
+}
+
+void printWarnings(const std::vector<std::string>& warnings) {
+  for (const auto& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+}
+
 int runSolveCommand(const SolveCommand& command) {
   Progress progress(command.quiet);
   // The output directory is checked first: a typo there should not cost a whole solve.
   OutputFiles out(command.out_dir);
+  // The forecast reads the model once more; a quiet run would not show it, so it skips that.
+  if (!command.quiet) announceLongRun(estimateSolve(command.request), progress);
   const SolveResult result = runSolve(command.request, progress);
   if (!result.sensors.empty()) out.write("sensors.csv", sensorsCsv(result));
   std::vector<ViewCamera> extra;
@@ -37,9 +48,8 @@ int runSolveCommand(const SolveCommand& command) {
                          {"triangles", glb.triangles}};
   out.write("summary.json", summary.dump(2) + "\n");
   out.commit();
-  for (const auto& w : result.warnings) {
-    if (!command.quiet) std::fprintf(stderr, "warning: %s\n", w.c_str());
-  }
+  // Warnings are part of the result, not progress: --quiet does not hide them.
+  printWarnings(result.warnings);
   if (!command.quiet) {
     std::fprintf(stderr, "done in %.2fs: %zu elements, %zu sensors -> %s\n", result.total_seconds,
                  result.mesh.elements.size(), result.sensors.size(), command.out_dir.c_str());

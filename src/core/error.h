@@ -1,5 +1,5 @@
 #pragma once
-// Two kinds of failure reach the user (INTERFACE.md section 4):
+// Two kinds of failure reach the user (README.md's note on bad input):
 //  - InputError: something the user gave us is wrong; exit status 2, one line naming the file
 //    (and line or glTF element) and what is wrong.
 //  - InternalError: we could not do the work (no GL context, out of memory, a broken invariant);

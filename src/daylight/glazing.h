@@ -1,7 +1,8 @@
 #pragma once
-// Angular transmittance of a glazing (VALIDATION.md section 7): the exact single pane (Fresnel
-// at both faces, incoherent multiple reflections, absorption along the oblique path, per
-// polarisation), Radiance's `glass` model; or the same pane with Schlick's reflectance.
+// Angular transmittance of a glazing (docs/method.md, section 7.1; docs/validation.md, Glazing):
+// the exact single pane (Fresnel at both faces, incoherent multiple reflections, absorption along
+// the oblique path, per polarisation), Radiance's `glass` model; or the same pane with Schlick's
+// reflectance.
 //
 // Preconditions (checked, InternalError on violation; the material loader is expected to turn bad
 // user values into InputError first): ior finite and >= 1; normal_transmittance in

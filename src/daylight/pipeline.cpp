@@ -1,10 +1,12 @@
 #include "daylight/pipeline.h"
 
+#include <algorithm>
 #include <memory>
 
 #include "core/error.h"
 #include "daylight/daylight_view.h"
 #include "daylight/exterior_direct.h"
+#include "daylight/model_input.h"
 #include "daylight/outside_luminance.h"
 #include "daylight/sun_beam.h"
 #include "daylight/transition_optics.h"
@@ -39,6 +41,7 @@ SolveResult runSolve(const SolveRequest& request, Progress& progress) {
   progress.begin("loading " + request.scene_path);
   Stopwatch clock;
   Scene scene = loadGltf(request.scene_path);
+  toSceneFrame(scene, request.units_to_metres, request.up_axis);
   progress.end(std::to_string(scene.triangleCount()) + " triangles");
   SolveResult result = solveScene(std::move(scene), request, progress);
   result.timings.insert(result.timings.begin(), {"load", clock.seconds() - result.total_seconds});
@@ -56,14 +59,13 @@ SolveResult solveScene(Scene scene_in, const SolveRequest& request, Progress& pr
     clock.restart();
   };
   result.daylight = sky::makeDaylight(request.daylight);
-  result.sensors = std::move(sensors);
-  if (!request.sensors_file.empty()) {
-    const auto pts = readPts(request.sensors_file);
-    result.sensors.insert(result.sensors.end(), pts.begin(), pts.end());
-  }
-  result.pts_count = result.sensors.size();
   record("sky");
   result.scene = std::move(scene_in);
+  result.model = checkForRun(result.scene, request, result.warnings);
+  result.sensors = std::move(sensors);
+  const auto pts = readSensorsFor(request, result.model);
+  result.sensors.insert(result.sensors.end(), pts.begin(), pts.end());
+  result.pts_count = result.sensors.size();
   const std::vector<std::string> turned = orientTransitions(result.scene);
   result.warnings.insert(result.warnings.end(), turned.begin(), turned.end());
   const Scene& scene = result.scene;
@@ -86,7 +88,6 @@ SolveResult solveScene(Scene scene_in, const SolveRequest& request, Progress& pr
     result.sensors.insert(result.sensors.end(), result.grid->sensors.begin(),
                           result.grid->sensors.end());
   }
-  result.warnings.insert(result.warnings.end(), scene.warnings.begin(), scene.warnings.end());
   record("checks");
 
   progress.begin("meshing");
@@ -175,23 +176,77 @@ SolveResult solveScene(Scene scene_in, const SolveRequest& request, Progress& pr
     progress.begin("sensors", double(result.sensors.size()));
     SensorMeter meter(items, request.sensor_hemicube, request.solver.hybrid, request.sensor_exact);
     DaylightView view(items, outside, optics, result.exitance, sun.get());
-    size_t inside = 0;
+    std::vector<SensorStatus> status;
+    std::vector<SensorSurroundings> where;
     for (size_t i = 0; i < result.sensors.size(); ++i) {
-      result.readings.push_back(meter.measure(result.sensors[i], result.exitance,
-                                              light_outside ? &view : nullptr));
-      inside += result.readings.back().inside_geometry;
+      SensorReading reading = meter.measure(result.sensors[i], result.exitance,
+                                            light_outside ? &view : nullptr);
+      reading.status = classifySensor(result.sensors[i], reading.where, result.model);
+      status.push_back(reading.status);
+      where.push_back(reading.where);
+      result.readings.push_back(reading);
       progress.update(double(i + 1));
     }
     progress.end(std::to_string(result.sensors.size()) + " points");
-    if (inside > 0) {
-      result.warnings.push_back(std::to_string(inside) +
-                                " sensor(s) lie inside geometry (they see mostly the back of "
-                                "surfaces); flagged in summary.json");
+    const auto flagged = flaggedSensorWarnings(result.scene, result.sensors, where, status);
+    for (const auto& w : flagged) {
+      if (request.strict) throw InputError(result.scene.file, "", w + " (an error with --strict)");
+      result.warnings.push_back(w);
     }
   }
   record("sensors");
   result.total_seconds = total.seconds();
   return result;
+}
+
+int CheckResult::exitStatus(bool strict) const {
+  if (model.hasErrors()) return 2;
+  if (!strict) return 0;
+  const bool flagged = std::any_of(status.begin(), status.end(),
+                                   [](SensorStatus s) { return s != SensorStatus::Ok; });
+  return model.count(ModelProblem::Severity::Warning) > 0 || flagged ? 2 : 0;
+}
+
+CheckResult runCheck(const SolveRequest& request, Progress& progress) {
+  CheckResult out;
+  progress.begin("loading " + request.scene_path);
+  Scene scene = loadGltf(request.scene_path);
+  toSceneFrame(scene, request.units_to_metres, request.up_axis);
+  progress.end(std::to_string(scene.triangleCount()) + " triangles");
+  // Every problem is listed here, errors included, rather than stopping at the first.
+  out.model = checkModel(scene);
+  for (const std::string& w : orientTransitions(scene)) out.model.add(ModelProblem::Severity::Warning, w);
+  out.lines = formatReport(out.model);
+  if (out.model.hasErrors()) return out;
+  out.sensors = readSensorsFor(request, out.model);
+  if (request.grid && scene.triangleCount(Role::Interior) > 0) {
+    const Grid grid = makeGrid(scene, *request.grid);
+    out.sensors.insert(out.sensors.end(), grid.sensors.begin(), grid.sensors.end());
+  }
+  if (out.sensors.empty()) {
+    out.lines.push_back("sensors: none given (--sensors FILE or --grid H:S)");
+    return out;
+  }
+  progress.begin("sensors", double(out.sensors.size()));
+  const Mesh mesh = buildMesh(scene, request.mesh);
+  std::shared_ptr<gl::Context> context = gl::createOffscreenContext(request.backend);
+  ItemScene items(*context, scene, mesh);
+  const HemicubeLayout layout(request.sensor_hemicube);
+  std::vector<uint32_t> ids;
+  std::vector<SensorSurroundings> where;
+  for (size_t i = 0; i < out.sensors.size(); ++i) {
+    const Sensor& s = out.sensors[i];
+    items.renderHemicube(layout, s.position, Frame::fromNormal(s.direction), sensorDrawSet(), ids);
+    where.push_back(surroundingsOf(items, layout, ids, s.position));
+    out.status.push_back(classifySensor(s, where.back(), out.model));
+    progress.update(double(i + 1));
+  }
+  progress.end();
+  const size_t ok = size_t(std::count(out.status.begin(), out.status.end(), SensorStatus::Ok));
+  out.lines.push_back("sensors: " + std::to_string(out.sensors.size()) + ", " + std::to_string(ok) +
+                      " ok");
+  for (const auto& w : flaggedSensorWarnings(scene, out.sensors, where, out.status)) out.lines.push_back("warning: " + w);
+  return out;
 }
 
 }  // namespace dayflux

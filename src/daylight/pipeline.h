@@ -1,7 +1,7 @@
 #pragma once
-// The solve, stage by stage (DESIGN.md): scene, sky, exterior direct, exterior interreflection,
-// window transfer, interior interreflection, sensors. The command line and the viewer both run
-// it; what it returns is everything the result files are written from.
+// The solve, stage by stage (docs/method.md): scene, sky, exterior direct, exterior
+// interreflection, window transfer, interior interreflection, sensors. The command line and the
+// viewer both run it; what it returns is everything the result files are written from.
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,6 +13,7 @@
 #include "radiosity/solver.h"
 #include "scene/grid.h"
 #include "scene/mesh.h"
+#include "scene/model_check.h"
 #include "scene/scene.h"
 #include "sky/daylight_conditions.h"
 
@@ -34,6 +35,14 @@ struct SolveRequest {
   gl::Backend backend = gl::Backend::Auto;
   std::string sensors_file;         // --sensors
   std::optional<GridSpec> grid;     // --grid
+  // The model as given: its length unit (metres per unit, --units) and which axis is up
+  // (--up; glTF's own is +Y); the sensor file's up axis (--sensors-up; Honeybee and Radiance
+  // write +Z up). Applied on loading, before anything else.
+  double units_to_metres = 1;
+  char up_axis = 'y';
+  char sensors_up_axis = 'y';
+  // Every warning of the model check is an error (--strict).
+  bool strict = false;
 };
 
 struct StageTime {
@@ -53,6 +62,7 @@ struct SolveResult {
   std::vector<SensorReading> readings;
   size_t pts_count = 0;                // how many of `sensors` came from --sensors
   std::optional<Grid> grid;
+  ModelReport model;                   // the model check: what the model is, what was fixed
   SolverStats exterior, interior;
   // The interior's ambient term (lm/m2 added to every interior element's irradiance), which puts
   // back the flux left unshot. The exterior's residual, mostly bound for the sky, is reported
@@ -66,6 +76,18 @@ struct SolveResult {
   double total_seconds = 0;
   std::vector<std::string> warnings;
 };
+
+// `dayflux check`: the model check and the sensors' classification, without solving.
+struct CheckResult {
+  ModelReport model;
+  std::vector<Sensor> sensors;
+  std::vector<SensorStatus> status;  // per sensor
+  // The report for a terminal: what the model is, every problem, the sensors' counts.
+  std::vector<std::string> lines;
+  // Exit status for the command: 2 if the model has errors (or warnings with --strict).
+  int exitStatus(bool strict) const;
+};
+CheckResult runCheck(const SolveRequest& request, Progress& progress);
 
 // Throws InputError for bad input (before any heavy work where it can be known early) and
 // InternalError when the work cannot be done.

@@ -1,6 +1,6 @@
 // OSMesa: Mesa's off-screen renderer (llvmpipe). The 1x1 colour buffer only satisfies
 // OSMesaMakeCurrent; everything is drawn into framebuffer objects, because OSMesa's own buffer
-// was measured to differ from an FBO in a few pixels per million (PLATFORM.md).
+// was measured here to differ from an FBO in a few pixels per million (Mesa llvmpipe).
 // glcorearb.h (through context.h) must come before osmesa.h's GL/gl.h, which would otherwise
 // claim GL 1.1 without the function-pointer types the table needs.
 #include "gl/context.h"

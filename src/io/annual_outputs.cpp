@@ -1,6 +1,9 @@
 #include "io/annual_outputs.h"
 
 #include <cstdio>
+#include <limits>
+
+#include "io/sensor_status.h"
 
 namespace dayflux {
 
@@ -16,17 +19,23 @@ std::string annualCsv(const annual::AnnualResult& r) {
   std::string out =
       "x,y,z,dx,dy,dz,da_pct,cda_pct,udi_fell_short_pct,udi_useful_pct,udi_exceeded_pct,"
       "udi_original_useful_pct,udi_supplementary_pct,udi_autonomous_pct,passes_sda,"
-      "ase_hours,fails_ase\n";
+      "ase_hours,fails_ase,status\n";
+  const std::vector<SensorStatus> status = sensorStatus(r.coefficients, r.sensors.size());
   for (size_t i = 0; i < r.sensors.size(); ++i) {
     const Sensor& s = r.sensors[i];
     const annual::PointDaylight& d = r.daylight[i];
     out += num(s.position.x) + "," + num(s.position.y) + "," + num(s.position.z) + "," +
-           num(s.direction.x) + "," + num(s.direction.y) + "," + num(s.direction.z) + "," +
-           num(d.da, "%.4f") + "," + num(d.cda, "%.4f") + "," + num(d.udi.fell_short, "%.4f") + "," +
+           num(s.direction.x) + "," + num(s.direction.y) + "," + num(s.direction.z) + ",";
+    if (status[i] != SensorStatus::Ok) {
+      // No data, as in sensors.csv: eleven empty metrics (da_pct .. fails_ase), then the reason.
+      out += std::string(11, ',') + sensorStatusText(status[i]) + "\n";
+      continue;
+    }
+    out += num(d.da, "%.4f") + "," + num(d.cda, "%.4f") + "," + num(d.udi.fell_short, "%.4f") + "," +
            num(d.udi.useful, "%.4f") + "," + num(d.udi.exceeded, "%.4f") + "," +
            num(d.udi_original.useful, "%.4f") + "," + num(d.udi_supplementary, "%.4f") + "," +
            num(d.udi_autonomous, "%.4f") + "," + (d.passes_sda ? "1" : "0") + "," +
-           std::to_string(r.ase_hours[i]) + "," + (r.ase_fails[i] ? "1" : "0") + "\n";
+           std::to_string(r.ase_hours[i]) + "," + (r.ase_fails[i] ? "1" : "0") + ",ok\n";
   }
   return out;
 }
@@ -38,13 +47,15 @@ std::string hourlyCsv(const annual::AnnualResult& r) {
     out += std::to_string(s);
   }
   out += "\n";
+  // A flagged sensor's column stays empty: no hour of it is data.
+  const std::vector<bool> counted = countedSensors(sensorStatus(r.coefficients, r.sensors.size()));
   const size_t hours = r.epw.records.size();
   for (size_t h = 0; h < hours; ++h) {
     const auto& rec = r.epw.records[h];
     out += std::to_string(rec.month) + "," + std::to_string(rec.day) + "," + std::to_string(rec.hour);
     for (size_t s = 0; s < r.sensors.size(); ++s) {
       out += ',';
-      out += num(r.hourly[s * hours + h], "%.6g");
+      if (counted[s]) out += num(r.hourly[s * hours + h], "%.6g");
     }
     out += "\n";
   }
@@ -68,18 +79,28 @@ nlohmann::ordered_json annualSummary(const annual::AnnualRequest& q, const annua
                 {"skipped_no_diffuse", r.skipped_hours},
                 {"occupancy", std::to_string(q.schedule.start_hour) + ":00-" +
                                   std::to_string(q.schedule.end_hour) + ":00 local standard time"}};
+  // The same sensors as sDA and ASE count (annual_run.cpp): flagged ones are no data.
+  const std::vector<SensorStatus> status = sensorStatus(r.coefficients, r.sensors.size());
   double da = 0, udi = 0;
-  for (const auto& d : r.daylight) {
-    da += d.da;
-    udi += d.udi.useful;
+  size_t counted = 0;
+  for (size_t i = 0; i < r.daylight.size() && i < status.size(); ++i) {
+    if (status[i] != SensorStatus::Ok) continue;
+    da += r.daylight[i].da;
+    udi += r.daylight[i].udi.useful;
+    ++counted;
   }
-  const double n = double(std::max<size_t>(1, r.daylight.size()));
+  const double n = double(std::max<size_t>(1, counted));
   j["metrics"] = {{"sda_300_50_pct", r.sda},
                   {"ase_1000_250h_pct", r.ase},
                   {"mean_da_300_pct", da / n},
                   {"mean_udi_100_3000_pct", udi / n},
                   {"ase_rule", q.sun_exposure.comparison == annual::AseHours::AtLeast ? ">= 250 h" : "> 250 h"},
-                  {"sensors", r.sensors.size()}};
+                  {"sensors", r.sensors.size()},
+                  {"sensors_counted", counted}};
+  nlohmann::ordered_json sensors;
+  sensors["flagged"] = flaggedJson(status);
+  sensors["inside_geometry"] = insideGeometryIndices(status);
+  j["sensors"] = sensors;
   const auto& c = r.coefficients;
   j["coefficients"] = {{"sky_patches", c.patches.size()},
                        {"sun_bins", c.sun_bins.size()},
@@ -106,10 +127,13 @@ std::vector<std::string> writeAnnualImages(const annual::AnnualResult& r, const 
   SolveResult shape;  // gridImage needs only the grid and the point offset
   shape.grid = r.grid;
   shape.pts_count = r.pts_count;
+  // Flagged sensors are NaN: no data in the maps and out of their legends.
+  const std::vector<bool> counted = countedSensors(sensorStatus(r.coefficients, r.sensors.size()));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
   std::vector<double> da, ase;
   for (size_t i = 0; i < r.sensors.size(); ++i) {
-    da.push_back(r.daylight[i].da);
-    ase.push_back(r.ase_hours[i]);
+    da.push_back(counted[i] ? r.daylight[i].da : nan);
+    ase.push_back(counted[i] ? double(r.ase_hours[i]) : nan);
   }
   FalseColourOptions f;
   f.contours = options.contours;
@@ -119,7 +143,8 @@ std::vector<std::string> writeAnnualImages(const annual::AnnualResult& r, const 
   f.max = 100;
   f.contour_levels = {50};
   const FloatImage da_map = gridImage(shape, da);
-  writeExr(out.stage("grid-da.exr"), da_map, "da_pct", {{"units", "% of occupied hours"}});
+  writeExr(out.stage("grid-da.exr"), da_map, "da_pct",
+           {{"units", "% of occupied hours"}, {"dayflux:no_data", kGridNoData}});
   writePng(out.stage("grid-da.png"), falseColour(da_map, f));
   f.title = "Direct sun: hours above 1000 lux (ASE)";
   f.unit = "h";

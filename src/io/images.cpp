@@ -22,6 +22,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "core/error.h"
@@ -646,6 +647,11 @@ RgbaImage falseColour(const FloatImage& data, const FalseColourOptions& options,
   const Scale sc = chooseScale(st, options);
 
   FalseColourLayout L;
+  L.statistics.count = st.count;
+  L.statistics.no_data = st.invalid;
+  L.statistics.min = st.min;
+  L.statistics.mean = st.mean;
+  L.statistics.max = st.max;
   L.min = sc.lo;
   L.max = sc.hi;
   L.log = sc.log;
@@ -844,12 +850,61 @@ RgbaImage falseColour(const FloatImage& data, const FalseColourOptions& options,
     drawText(&c, legendX + swatchW + space, y, "no data", kTextScale, kInk);
   }
 
+  // What the legend says, to all digits, for whoever checks a picture against the tables.
+  const auto exact = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return std::string(buf);
+  };
+  c.image.text = {{"dayflux:unit", options.unit},
+                  {"dayflux:count", std::to_string(st.count)},
+                  {"dayflux:no_data", std::to_string(st.invalid)}};
+  if (st.count) {
+    c.image.text.push_back({"dayflux:min", exact(st.min)});
+    c.image.text.push_back({"dayflux:mean", exact(st.mean)});
+    c.image.text.push_back({"dayflux:max", exact(st.max)});
+  }
+
   if (layoutOut) *layoutOut = L;
   return std::move(c.image);
 }
 
 // =============================================================================================
 // PNG
+
+namespace {
+
+uint32_t crc32(const std::string& bytes) {
+  uint32_t c = 0xffffffffu;
+  for (unsigned char b : bytes) {
+    c ^= b;
+    for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xedb88320u & (0u - (c & 1u)));
+  }
+  return c ^ 0xffffffffu;
+}
+
+void appendBigEndian(std::string& out, uint32_t v) {
+  for (int shift = 24; shift >= 0; shift -= 8) out += char((v >> shift) & 0xffu);
+}
+
+uint32_t bigEndianAt(const std::string& s, size_t at) {
+  uint32_t v = 0;
+  for (size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(s[at + i]);
+  return v;
+}
+
+// length, type, data, CRC of type and data
+std::string pngChunk(const std::string& type, const std::string& data) {
+  std::string out;
+  appendBigEndian(out, uint32_t(data.size()));
+  out += type + data;
+  appendBigEndian(out, crc32(type + data));
+  return out;
+}
+
+constexpr const char kPngSignature[] = "\x89PNG\r\n\x1a\n";
+
+}  // namespace
 
 void writePng(const std::string& path, const RgbaImage& image) {
   if (image.width <= 0 || image.height <= 0 ||
@@ -864,10 +919,49 @@ void writePng(const std::string& path, const RgbaImage& image) {
   if (!stbi_write_png_to_func(append, &png, image.width, image.height, 4, image.rgba.data(),
                               image.width * 4))
     throw InternalError("cannot encode PNG " + path);
+  // stb writes no text chunks: they go in after the header (the signature and IHDR).
+  constexpr size_t kAfterHeader = 8 + 12 + 13;
+  if (!image.text.empty()) {
+    if (png.size() < kAfterHeader || png.compare(12, 4, "IHDR") != 0)
+      throw InternalError("PNG " + path + ": unexpected encoder output");
+    std::string chunks;
+    for (const auto& [keyword, text] : image.text) {
+      const bool printable = std::all_of(keyword.begin(), keyword.end(), [](char ch) {
+        const auto u = static_cast<unsigned char>(ch);
+        return u >= 32 && u != 127;
+      });
+      if (keyword.empty() || keyword.size() > 79 || !printable || keyword.front() == ' ' ||
+          keyword.back() == ' ' || text.find('\0') != std::string::npos)
+        throw InternalError("PNG " + path + ": text keyword '" + keyword + "' is not allowed");
+      chunks += pngChunk("tEXt", keyword + std::string(1, '\0') + text);
+    }
+    png.insert(kAfterHeader, chunks);
+  }
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (out) out.write(png.data(), std::streamsize(png.size()));
   if (out) out.close();
   if (!out) throw InternalError("cannot write PNG " + path + ": " + std::strerror(errno));
+}
+
+ImageMetadata readPngText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "cannot be read");
+  const std::string png((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (png.compare(0, 8, std::string(kPngSignature, 8)) != 0) throw InputError(path, "", "not a PNG file");
+  ImageMetadata text;
+  for (size_t at = 8; at + 12 <= png.size();) {
+    const size_t length = bigEndianAt(png, at);
+    if (length > png.size() - at - 12) throw InputError(path, "", "truncated PNG chunk");
+    const std::string type = png.substr(at + 4, 4);
+    if (type == "tEXt") {
+      const std::string data = png.substr(at + 8, length);
+      const size_t nul = data.find('\0');
+      if (nul != std::string::npos) text.push_back({data.substr(0, nul), data.substr(nul + 1)});
+    }
+    if (type == "IEND") break;
+    at += 12 + length;
+  }
+  return text;
 }
 
 }  // namespace dayflux

@@ -1,11 +1,12 @@
 #pragma once
-// Pictures of results (INTERFACE.md section 3): float images as OpenEXR, and false-colour
+// Pictures of results (README.md, Results): float images as OpenEXR, and false-colour
 // isolux pictures with a legend as PNG, for a lighting designer to show a client.
 //
 //  - writeExr / readExr: float32 OpenEXR, exact round trip (ZIP compression, lossless).
 //  - falseColour: data (one channel) -> RGBA picture with colour bar, "nice" tick values, unit,
 //    min / mean / max / uniformity of the valid data and optional isolux contour lines.
-//  - writePng: RGBA -> PNG (stb_image_write). Same input gives the same bytes.
+//  - writePng: RGBA -> PNG (stb_image_write), with text chunks (the legend's statistics); readPngText
+//    reads them back. Same input gives the same bytes.
 //  - linearToSrgb8: the standard sRGB transfer function, for tone mapping.
 #include <cstdint>
 #include <limits>
@@ -92,6 +93,18 @@ struct FalseColourOptions {
 struct RgbaImage {
   int width = 0, height = 0;
   std::vector<uint8_t> rgba;  // row-major, row 0 at the top, 4 bytes per pixel
+  // PNG text chunks (tEXt), written in this order after the header: keywords of 1..79
+  // printable Latin-1 characters, texts without NUL. falseColour puts its legend's statistics
+  // here so that what a picture's legend says can be read back (readPngText).
+  ImageMetadata text;
+};
+
+// The statistics a false-colour legend shows: of the valid, finite pixels; the others are "no
+// data" and left out.
+struct LegendStatistics {
+  size_t count = 0;
+  size_t no_data = 0;
+  double min = 0, mean = 0, max = 0;  // 0 when count is 0
 };
 
 // Where falseColour put things, and the scale it used (for tests and callers that annotate).
@@ -104,6 +117,7 @@ struct FalseColourLayout {
   std::vector<double> ticks;           // tick values, ascending (each marked and, unless they
                                        // crowd, labelled; crowded: every k-th from the bottom)
   std::vector<double> contour_levels;  // levels contour lines were drawn for (empty: none)
+  LegendStatistics statistics;
 
   // Position of `value` along the scale, 0 at min and 1 at max, clamped to [0, 1].
   double scalePosition(double value) const;
@@ -117,13 +131,20 @@ struct FalseColourLayout {
 // right on a white background with dark text: the unit, the colour bar with tick marks and
 // values, then min / mean / max (and U0 = min / mean when the data is non-negative) of the
 // valid pixels. Invalid and non-finite pixels are "no data": neutral grey with darker grey
-// hatching, and the legend then shows a "no data" key. Throws InputError for an unusable fixed
-// range (min >= max, or a log minimum <= 0) and InternalError for a malformed image.
+// hatching, and the legend then shows a "no data" key, and they are left out of the statistics
+// and the automatic range. The picture's text chunks hold the statistics to all digits:
+// "dayflux:unit", "dayflux:count", "dayflux:no_data" and, when count > 0, "dayflux:min",
+// "dayflux:mean", "dayflux:max". Throws InputError for an unusable fixed range (min >= max, or a
+// log minimum <= 0) and InternalError for a malformed image.
 RgbaImage falseColour(const FloatImage& data, const FalseColourOptions& options,
                       FalseColourLayout* layout = nullptr);
 
-// Writes `image` as an 8-bit RGBA PNG. Throws InternalError when it cannot.
+// Writes `image` as an 8-bit RGBA PNG, with its text chunks. Throws InternalError when it
+// cannot (or a text chunk's keyword is not one PNG allows).
 void writePng(const std::string& path, const RgbaImage& image);
+// The tEXt chunks of a PNG file, in file order. Throws InputError (naming `path`) when the file
+// is missing or not a PNG.
+ImageMetadata readPngText(const std::string& path);
 
 // The standard sRGB OETF: linear in [0, 1] (clamped; NaN -> 0) -> 8-bit sRGB, rounded to
 // nearest. Multiply by an exposure first for tone mapping.

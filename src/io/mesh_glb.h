@@ -1,5 +1,5 @@
 #pragma once
-// mesh.glb (INTERFACE.md section 3): the solved mesh as a glTF 2.0 binary that any viewer shows
+// mesh.glb (README.md, Results): the solved mesh as a glTF 2.0 binary that any viewer shows
 // as it is, with the photometric values per vertex for tools that want the numbers.
 //
 // Layout (what a reader may rely on):

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "io/sensor_status.h"
+
 namespace dayflux {
 
 namespace {
@@ -79,18 +81,26 @@ nlohmann::ordered_json solverJson(const SolverStats& s) {
 }  // namespace
 
 std::string sensorsCsv(const SolveResult& r) {
-  std::string out = "x,y,z,dx,dy,dz,illuminance_lux,daylight_factor_pct\n";
+  std::string out = "x,y,z,dx,dy,dz,illuminance_lux,daylight_factor_pct,status\n";
   const double reference = daylightReference(r);
   for (size_t i = 0; i < r.sensors.size(); ++i) {
     const Sensor& s = r.sensors[i];
-    const double e = r.readings[i].illuminance;
+    const SensorReading& reading = r.readings[i];
+    const double e = reading.illuminance;
     out += number(s.position.x, "%.6g") + "," + number(s.position.y, "%.6g") + "," +
            number(s.position.z, "%.6g") + "," + number(s.direction.x, "%.6g") + "," +
-           number(s.direction.y, "%.6g") + "," + number(s.direction.z, "%.6g") + "," +
-           number(double(float(e)), "%.9g") + ",";
+           number(s.direction.y, "%.6g") + "," + number(s.direction.z, "%.6g") + ",";
+    // A flagged sensor's reading is no data (the pictures' grey, the EXR's NaN): its cells stay
+    // empty, as the daylight factor's does where it is not defined, so no spreadsheet averages
+    // a number that only looks like one; the status says why.
+    const bool flagged = statusOf(reading) != SensorStatus::Ok;
     // Values are written as the float the EXR maps hold, to all its digits, so the pictures'
     // pixels equal the table exactly.
-    if (reference > 0) out += number(double(float(100 * e / reference)), "%.9g");
+    if (!flagged) out += number(double(float(e)), "%.9g");
+    out += ",";
+    if (!flagged && reference > 0) out += number(double(float(100 * e / reference)), "%.9g");
+    out += ",";
+    out += statusText(reading);
     out += "\n";
   }
   return out;
@@ -173,28 +183,37 @@ nlohmann::ordered_json summaryJson(const SolveRequest& request, const SolveResul
   const double reference = daylightReference(r);
   nlohmann::ordered_json sensors;
   std::vector<double> all, pts, grid;
-  std::vector<size_t> inside;
-  // Points inside geometry (a grid point in a cabinet) are flagged and left out of the
-  // statistics: they would only drag the minimum and the uniformity down to nothing.
+  size_t flagged_pts = 0, flagged_grid = 0;
+  // Flagged points (a grid point in a cabinet) are left out of every statistic: they would only
+  // drag the minimum and the uniformity down to nothing. The pictures' legends leave out the
+  // same points, so their numbers are these.
+  const std::vector<SensorStatus> status = sensorStatus(r);
   for (size_t i = 0; i < r.readings.size(); ++i) {
-    if (r.readings[i].inside_geometry) {
-      inside.push_back(i);
+    const bool is_pt = i < r.pts_count;
+    if (status[i] != SensorStatus::Ok) {
+      ++(is_pt ? flagged_pts : flagged_grid);
       continue;
     }
     all.push_back(r.readings[i].illuminance);
-    (i < r.pts_count ? pts : grid).push_back(r.readings[i].illuminance);
+    (is_pt ? pts : grid).push_back(r.readings[i].illuminance);
   }
   sensors["all"] = illuminanceStats(all, reference);
-  if (r.pts_count > 0) sensors["points"] = illuminanceStats(pts, reference);
+  sensors["all"]["flagged"] = flagged_pts + flagged_grid;
+  if (r.pts_count > 0) {
+    sensors["points"] = illuminanceStats(pts, reference);
+    sensors["points"]["flagged"] = flagged_pts;
+  }
   if (r.grid) {
     nlohmann::ordered_json g = illuminanceStats(grid, reference);
+    g["flagged"] = flagged_grid;
     g["height_m"] = request.grid->height;
     g["spacing_m"] = request.grid->spacing;
     g["columns"] = r.grid->columns;
     g["rows"] = r.grid->rows;
     sensors["grid"] = g;
   }
-  sensors["inside_geometry"] = inside;
+  sensors["flagged"] = flaggedJson(status);
+  sensors["inside_geometry"] = insideGeometryIndices(status);
   j["sensors"] = sensors;
 
   nlohmann::ordered_json timings;

@@ -1,5 +1,5 @@
 #pragma once
-// sensors.csv and summary.json (INTERFACE.md section 3).
+// sensors.csv and summary.json (README.md, Results; docs/summary-schema.md).
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -8,8 +8,10 @@
 
 namespace dayflux {
 
-// Header x,y,z,dx,dy,dz,illuminance_lux,daylight_factor_pct; one row per sensor in input order.
-// The daylight factor is empty without a daylight sky (or a zero reference illuminance).
+// Header x,y,z,dx,dy,dz,illuminance_lux,daylight_factor_pct,status; one row per sensor in input
+// order. The daylight factor is empty without a daylight sky (or a zero reference illuminance).
+// `status` is "ok" or why the sensor is flagged (sensorStatusText); a flagged sensor's
+// illuminance and daylight factor are empty.
 std::string sensorsCsv(const SolveResult& result);
 
 // The documented summary (docs/summary-schema.md): sky and sun, element counts, per-group

@@ -3,12 +3,18 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <limits>
 
 #include "core/error.h"
 #include "daylight/outside_luminance.h"
+#include "io/sensor_status.h"
 #include "scene/orientation.h"
 
 namespace dayflux {
+
+const char* const kGridNoData =
+    "valid 0: no grid point here (value 0) or a flagged sensor (value NaN; sensors.csv's status "
+    "says why)";
 
 std::string fileNameOf(const std::string& name) {
   std::string out;
@@ -67,8 +73,9 @@ FloatImage gridImage(const SolveResult& r, const std::vector<double>& values) {
   // The lowest storey's point wins when floors are stacked (a grid per storey is future work).
   for (size_t i = g.sensors.size(); i-- > 0;) {
     const size_t px = size_t(g.row[i]) * g.columns + g.column[i];
-    image.pixels[px] = float(values[r.pts_count + i]);
-    image.valid[px] = 1;
+    const double v = values[r.pts_count + i];
+    image.pixels[px] = float(v);
+    image.valid[px] = std::isfinite(v) ? 1 : 0;
   }
   return image;
 }
@@ -131,19 +138,32 @@ std::vector<std::string> writeImages(const SolveRequest& request, const SolveRes
 
   if (r.grid) {
     std::vector<double> lux, df;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
     for (const auto& reading : r.readings) {
+      // A flagged point is no data: NaN in the map and grey in the pictures, and so out of the
+      // legends' statistics and the contours, as it is out of summary.json's.
+      if (statusOf(reading) != SensorStatus::Ok) {
+        lux.push_back(nan);
+        df.push_back(nan);
+        continue;
+      }
       // The same float as sensors.csv, so the map's pixels equal the table exactly.
       lux.push_back(double(float(reading.illuminance)));
       df.push_back(daylit ? double(float(100 * reading.illuminance / r.daylight.diffuse_horizontal)) : 0);
     }
     const FloatImage map = gridImage(r, lux);
+    // The flagged points the map shows (a --sensors point is not in it).
+    const auto flagged = std::count_if(map.pixels.begin(), map.pixels.end(),
+                                       [](float v) { return std::isnan(v); });
     const std::string exr = out.stage("grid-illuminance.exr");
     writeExr(exr, map, "illuminance",
              {{"units", "lux"}, {"dayflux:height_m", std::to_string(request.grid->height)},
               {"dayflux:spacing_m", std::to_string(request.grid->spacing)},
               {"dayflux:origin_x_m", std::to_string(r.grid->x0)},
               {"dayflux:origin_z_m", std::to_string(r.grid->z0)},
-              {"dayflux:orientation", "row 0 at the -Z edge, columns along +X"}});
+              {"dayflux:orientation", "row 0 at the -Z edge, columns along +X"},
+              {"dayflux:no_data", kGridNoData},
+              {"dayflux:flagged_points", std::to_string(flagged)}});
     written.push_back("grid-illuminance.exr");
     writePng(out.stage("grid-isolux.png"),
              falseColour(map, falseColourOptions("Illuminance on the work plane, " +

@@ -1,5 +1,5 @@
 #pragma once
-// The pictures of a solve (INTERFACE.md section 3): for each sensor grid an OpenEXR
+// The pictures of a solve (README.md, Results): for each sensor grid an OpenEXR
 // illuminance map (one pixel per grid point, lux) and false-colour isolux and daylight-factor
 // pictures with a legend; for each camera (the glTF's own and --view) an HDR OpenEXR luminance
 // rendering, a tone-mapped PNG and a false-colour isolux picture of the surfaces it sees.
@@ -33,9 +33,14 @@ std::vector<std::string> writeImages(const SolveRequest& request, const SolveRes
                                      const std::vector<ViewCamera>& views,
                                      const ImageOptions& options, OutputFiles& out);
 
-// The grid's illuminance as an image (row 0 = the -Z edge, columns along +X), points missing
-// from the lattice marked invalid; `level` picks the storey when floors are stacked.
+// The grid's values (one per sensor, --sensors points first) as an image (row 0 = the -Z edge,
+// columns along +X). Invalid ("no data"): lattice points with no grid point (their value 0) and
+// points whose value is not finite (a flagged sensor's NaN, which the pixel keeps). The lowest
+// storey's point wins where floors are stacked.
 FloatImage gridImage(const SolveResult& result, const std::vector<double>& values);
+
+// The grid maps' "dayflux:no_data" attribute: what an invalid pixel means.
+extern const char* const kGridNoData;
 
 // Exposure (display value per cd/m2) from the image's log-average luminance, and the
 // tone-mapped sRGB picture.

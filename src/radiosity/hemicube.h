@@ -89,7 +89,7 @@ class HemicubeLayout {
   std::vector<uint32_t> mirror_;
 };
 
-// Closed forms (VALIDATION.md 6.1, 6.2), exposed for the tests.
+// Closed forms (docs/validation.md, Form factors), exposed for the tests.
 // Differential element to the rectangle [0,a]x[0,b] in a parallel plane at distance 1, with the
 // element's normal through the corner (0,0).
 double formFactorParallelCorner(double a, double b);

@@ -1,11 +1,12 @@
 #pragma once
 // The mesh as the item buffers see it. The GL layer draws patches, not elements: each patch is
-// one or two triangles in ID E + 1 + p (E elements, p the patch index). After read-back, a cell
-// showing a patch whose role the pass wants at element level is resolved to the element the
-// cell's ray meets on that patch (Mesh::elementAt: exact, since the elements partition the
-// patch on a grid), and then holds ID e + 1. So what a pass draws costs per patch, not per
-// element, while every consumer still sees element IDs: llvmpipe's time goes with triangles,
-// and an office has a hundred times more elements than patches.
+// one or two triangles in ID E + 1 + p (E elements, p the patch index), carrying each corner's
+// grid coordinates within the patch. Where a pass wants a role at element level, the fragment
+// shader resolves the element under each cell from the interpolated grid coordinates (exact,
+// since the elements partition the patch on a grid) and writes ID e + 1; roles drawn only as
+// occluders keep the patch's ID. So what a pass draws costs per patch, not per element, while
+// every consumer still sees element IDs: llvmpipe's time goes with triangles, and an office has
+// a hundred times more elements than patches.
 #include <memory>
 #include <vector>
 

@@ -1,8 +1,20 @@
 #include "radiosity/sensors.h"
 
 #include <algorithm>
+#include <map>
 
 namespace dayflux {
+
+const char* sensorStatusText(SensorStatus s) {
+  switch (s) {
+    case SensorStatus::Ok: return "ok";
+    case SensorStatus::InsideGeometry: return "inside geometry";
+    case SensorStatus::OutsideRooms: return "outside the rooms";
+    case SensorStatus::SeesSkyThroughGap: return "sees the sky through a gap";
+    case SensorStatus::FarFromModel: return "far from the model";
+  }
+  return "?";
+}
 
 DrawSet sensorDrawSet() {
   return DrawSet{kAllRoles, 0, roleBit(Role::Interior) | roleBit(Role::Window) | roleBit(Role::Opening)};
@@ -21,12 +33,28 @@ HybridOptions measuringOptions(HybridOptions h, bool exact_in_view) {
 SensorSurroundings surroundingsOf(const ItemScene& scene, const HemicubeLayout& layout,
                                   const std::vector<uint32_t>& ids, const glm::dvec3& position) {
   SensorSurroundings s;
+  std::map<uint32_t, double> backs;  // surface -> share of the view that is its back
   for (size_t c = 0; c < ids.size(); ++c) {
     if (!scene.isElement(ids[c])) continue;
     const Element& e = scene.mesh().elements[ids[c] - 1];
     const double dff = layout.deltaFormFactor(c);
+    const bool front = glm::dot(e.normal, position - e.centroid) > 0;
     if (e.role != Role::Exterior) s.enclosed += dff;
-    if (glm::dot(e.normal, position - e.centroid) <= 0) s.back += dff;
+    if (!front) {
+      s.back += dff;
+      backs[e.surface] += dff;
+    }
+    if (front && e.role == Role::Exterior) s.open += dff;
+  }
+  for (size_t c = 0; c < ids.size(); ++c) {
+    if (ids[c] == 0) s.open += layout.deltaFormFactor(c);
+  }
+  double most = 0;
+  for (const auto& [surface, share] : backs) {
+    if (share > most) {
+      most = share;
+      s.back_surface = int(surface);
+    }
   }
   return s;
 }
@@ -64,6 +92,7 @@ SensorReading SensorMeter::measure(const Sensor& sensor, const std::vector<glm::
   SensorReading r;
   r.inside_geometry = where.insideGeometry();
   r.outdoors = where.outdoors();
+  r.where = where;
   if (outside) {
     outside->fillCells(sensor.position, frame, layout_, ids_, r.outdoors, weights_);
     outside->fillFineCells(frame, layout_, fine_, r.outdoors, fine_weights_);

@@ -40,12 +40,38 @@ class OutsideView {
                                const std::vector<uint32_t>& ids, bool outdoors) = 0;
 };
 
+// What a sensor's reading is worth. A flagged sensor is flagged the same way in every output
+// (sensors.csv's status column, "no data" in the pictures, NaN in the EXR maps) and left out of
+// every statistic (summary.json, the pictures' legends, the annual metrics).
+enum class SensorStatus {
+  Ok,
+  InsideGeometry,      // most of its view is the back of surfaces (in a cabinet, below a floor)
+  OutsideRooms,        // no room around it: most of its view is the sky or exterior surfaces
+  SeesSkyThroughGap,   // in a room, but it sees the sky other than through a window or opening
+  FarFromModel,        // farther from the model's bounds than the model is large
+};
+// "ok", or the reason, as sensors.csv writes it.
+const char* sensorStatusText(SensorStatus s);
+
+// Where a sensor stands, from its hemicube's item buffer.
+struct SensorSurroundings {
+  double back = 0;      // share of the view (by form factor) that is the back of a surface
+  double enclosed = 0;  // share that is inside a room (anything but exterior and empty cells)
+  double open = 0;      // share that is nothing (the sky) or the front of an exterior surface
+  int back_surface = -1;  // the surface whose back fills most of the view, if any is seen
+  bool insideGeometry() const { return back > 0.5; }
+  bool outdoors() const { return enclosed < 0.5; }
+};
+
 struct SensorReading {
   glm::dvec3 rgb{0};          // lux per channel
   double illuminance = 0;     // photopic lux
   double sun = 0;             // photopic lux of it from the direct sun
   bool inside_geometry = false;  // most of its view is the back of surfaces
   bool outdoors = false;
+  SensorSurroundings where;      // what its hemicube showed of its surroundings
+  SensorStatus status = SensorStatus::Ok;
+  bool flagged() const { return status != SensorStatus::Ok; }
 };
 
 // What a sensor's hemicube draws: every surface as elements; where an exterior surface lies on a
@@ -62,13 +88,6 @@ HybridOptions measuringOptions(HybridOptions hybrid, bool exact_in_view);
 // How many times finer a sensor's cells are drawn where something lies in front of a window.
 inline constexpr int kSensorRefinement = 4;
 
-// Where a sensor stands, from its hemicube's item buffer.
-struct SensorSurroundings {
-  double back = 0;      // share of the view (by form factor) that is the back of a surface
-  double enclosed = 0;  // share that is inside a room (anything but exterior and empty cells)
-  bool insideGeometry() const { return back > 0.5; }
-  bool outdoors() const { return enclosed < 0.5; }
-};
 SensorSurroundings surroundingsOf(const ItemScene& scene, const HemicubeLayout& layout,
                                   const std::vector<uint32_t>& ids, const glm::dvec3& position);
 

@@ -1,7 +1,7 @@
 #pragma once
 // What dayflux itself reads from glTF `extras`: the role tag extras.dayflux.role, which nodes,
-// meshes and materials may carry (INTERFACE.md section 1). Parsed in one place so that all three
-// accept and refuse the same things; which of them wins is the loader's business.
+// meshes and materials may carry (docs/scene-conventions.md, Roles). Parsed in one place so that
+// all three accept and refuse the same things; which of them wins is the loader's business.
 #include <tiny_gltf.h>
 
 #include <optional>

@@ -1,12 +1,14 @@
-// glTF 2.0 to the scene model (INTERFACE.md section 1; errors per section 4). This file assembles
-// the scene: which role each primitive gets, primitives to surfaces, cameras. Each other concept
-// has its own pair: gltf_container (file, GLB, tinygltf), gltf_nodes (hierarchy, transforms),
-// gltf_accessors (vertex data), gltf_materials, gltf_extras (role tags), gltf_diagnostics.
+// glTF 2.0 to the scene model (docs/scene-conventions.md; errors as README.md's note on bad input
+// says). This file assembles the scene: which role each primitive gets, primitives to surfaces,
+// cameras. Each other concept has its own pair: gltf_container (file, GLB, tinygltf), gltf_nodes
+// (hierarchy, transforms), gltf_accessors (vertex data), gltf_materials, gltf_extras (role tags),
+// gltf_diagnostics.
 //
 // tinygltf 2.7 parses the JSON and fetches buffers; everything it hands back is re-validated
 // by these files, because it checks little of what it parses (accessor and buffer view ranges,
 // index ranges, array lengths, node references) and has a few holes of its own that a malformed
-// file can reach (see gltf_container.cpp). Decisions where INTERFACE.md is silent:
+// file can reach (see gltf_container.cpp). Decisions of our own (those an author meets are in
+// docs/scene-conventions.md):
 //
 //  - Which nodes: the `scene` property's scene; without one, scenes[0] (with a warning when there
 //    are several); without any scene, every root node (with a warning). A node is instanced once
@@ -28,8 +30,8 @@
 //    uses the material (for glass the base colour is a tint, and white glass is normal).
 //  - An emissiveTexture multiplies the emission by its mean like a base colour texture does;
 //    transmissionTexture is ignored with a warning.
-//  - Node roles apply to the node's own mesh only, not to its children (INTERFACE.md names the
-//    node of the primitive).
+//  - Node roles apply to the node's own mesh only, not to its children (docs/scene-conventions.md,
+//    Roles).
 //  - Warnings are one line each, without the file name (Scene::file carries it).
 //  - LoadOptions::max_triangles bounds the work a file causes, not only the triangles kept: the
 //    POSITION accessors read (3 x max_triangles vertices in all, each accessor read once however

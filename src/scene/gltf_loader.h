@@ -18,7 +18,7 @@ struct LoadOptions {
 // range, NaN or infinite positions, an unknown extras.dayflux.role, an empty scene (no
 // triangles). Non-triangle primitives and degenerate triangles are skipped with a warning.
 //
-// What the caller sees beyond INTERFACE.md (the reasons are in gltf_loader.cpp):
+// What the caller sees beyond docs/scene-conventions.md (the reasons are in gltf_loader.cpp):
 //  - The nodes loaded are those of `scene`, else scenes[0], else every root node.
 //  - Only what those nodes reach is read and validated. Scene::materials holds the materials
 //    used, in order of first use, among them made-up ones (the default grey for primitives

@@ -216,10 +216,43 @@ int MaterialTable::sceneMaterial(int gltf_material, const std::string& user) {
   if (!std::isfinite(bcf[3])) {
     diag_.fail(el + ".pbrMetallicRoughness.baseColorFactor", "alpha is not finite");
   }
+  // glTF limits the factors to [0, 1]; a reflectance above 1 would create light.
+  for (size_t c = 0; c < 4; ++c) {
+    if (bcf[c] > 1.0) {
+      diag_.fail(el + ".pbrMetallicRoughness.baseColorFactor",
+                 "material " + inQuotes(m.name) + ": component " + std::to_string(c) + " is " +
+                     formatNumber(bcf[c]) +
+                     ", above 1 (glTF allows 0 to 1; a diffuse reflectance above 1 creates light)");
+    }
+  }
+  // What radiosity cannot model is treated as matte, and said so.
+  const double metallic = gm.pbrMetallicRoughness.metallicFactor;
+  const double roughness = gm.pbrMetallicRoughness.roughnessFactor;
+  const bool glazing = gm.extensions.find("KHR_materials_transmission") != gm.extensions.end();
+  // glTF's defaults are metallicFactor 1 and roughnessFactor 1: a material that gives neither is a
+  // rough metal by the format's rules, and is said to be one. Glazing is not a surface here.
+  if (glazing) {
+  } else if (metallic >= 0.5) {
+    diag_.warn("material " + inQuotes(m.name) + ": metallic (metallicFactor " +
+               formatNumber(metallic) +
+               "); treated as a matte (Lambertian) surface of its base colour");
+  } else if (roughness < 0.3) {
+    diag_.warn("material " + inQuotes(m.name) + ": glossy (roughnessFactor " +
+               formatNumber(roughness) +
+               "); treated as matte (Lambertian): its specular reflection is not modelled");
+  }
+  if (gm.alphaMode == "BLEND" && gm.extensions.find("KHR_materials_transmission") == gm.extensions.end()) {
+    diag_.warn("material " + inQuotes(m.name) +
+               ": alphaMode BLEND without KHR_materials_transmission; treated as opaque (give the "
+               "material KHR_materials_transmission, or the role window, to make it glazing)");
+  }
   if (gm.pbrMetallicRoughness.baseColorTexture.index >= 0) {
     if (const auto mean = textureMean(gm.pbrMetallicRoughness.baseColorTexture.index,
                                       el + ".pbrMetallicRoughness.baseColorTexture")) {
       base *= *mean;
+      diag_.warn("material " + inQuotes(m.name) +
+                 ": base colour texture averaged to its mean linear colour (" +
+                 formatNumber(photopic(base)) + " photopic reflectance); the pattern is not modelled");
     }
   }
   m.reflectance = base;

@@ -16,38 +16,6 @@ size_t Mesh::count(Role r) const {
   return n;
 }
 
-uint32_t Mesh::elementAt(uint32_t p, const glm::dvec3& q) const {
-  const Patch& patch = patches[p];
-  if (patch.element_count == 1) return patch.first_element;
-  // Solve q - origin = a u + b v in the plane (least squares through the 2x2 normal equations).
-  const glm::dvec3 d = q - patch.origin;
-  const double uu = glm::dot(patch.axis_u, patch.axis_u), uv = glm::dot(patch.axis_u, patch.axis_v),
-               vv = glm::dot(patch.axis_v, patch.axis_v);
-  const double du = glm::dot(d, patch.axis_u), dv = glm::dot(d, patch.axis_v);
-  const double det = uu * vv - uv * uv;
-  const double a = (du * vv - dv * uv) / det, b = (dv * uu - du * uv) / det;
-  if (patch.quad) {
-    const int i = std::clamp(int(std::floor(a * patch.div_u)), 0, patch.div_u - 1);
-    const int j = std::clamp(int(std::floor(b * patch.div_v)), 0, patch.div_v - 1);
-    return patch.first_element + uint32_t(i * patch.div_v + j);
-  }
-  const int n = patch.div_u;
-  const double fa = std::clamp(a * n, 0.0, double(n)), fb = std::clamp(b * n, 0.0, double(n));
-  int i = std::min(int(fa), n - 1), j = std::min(int(fb), n - 1);
-  bool down = (fa - i) + (fb - j) > 1;
-  if (i + j > n - 1) {
-    // Beyond the hypotenuse (rounding): the nearest up triangle on it.
-    j = std::max(0, n - 1 - i);
-    down = false;
-  } else if (i + j == n - 1) {
-    down = false;
-  }
-  const uint32_t e = triangle_tables[patch.table + size_t(i * n + j) * 2 + (down ? 1 : 0)];
-  // The table holds the parent's elements; a point that strayed out of this patch (edges,
-  // rounding) still lands on an element of the same plane, which is what the cell sees.
-  return e;
-}
-
 namespace {
 
 double triangleArea(const Triangle& t) {

@@ -43,7 +43,8 @@ struct Element {
 
 // A patch is what the item buffers draw: a parallelogram or triangle whose elements partition
 // it on a regular grid, so the element under any point of the patch is found by arithmetic
-// (Mesh::elementAt) instead of by drawing every element.
+// from the point's grid coordinates (the item buffer's fragment shader does it) instead of by
+// drawing every element.
 struct Patch {
   glm::dvec3 centroid{0};
   glm::dvec3 normal{0, 1, 0};
@@ -78,9 +79,6 @@ struct Mesh {
 
   glm::dvec3 corner(const Element& e, int k) const { return vertices[e.vertex[k]]; }
   size_t count(Role r) const;
-  // The element of patch p containing point q (which lies on the patch's plane; points just
-  // outside its edges map to the nearest element).
-  uint32_t elementAt(uint32_t p, const glm::dvec3& q) const;
 };
 
 Mesh buildMesh(const Scene& scene, const MeshOptions& options = {});

@@ -1,6 +1,6 @@
 #pragma once
 // The scene model: what a glTF file says about the room once node transforms are applied and
-// materials are turned into optics (INTERFACE.md section 1). Everything in metres, in the
+// materials are turned into optics (docs/scene-conventions.md). Everything in metres, in the
 // scene frame (+Y up).
 #include <cstdint>
 #include <optional>

@@ -1,8 +1,8 @@
 #pragma once
-// Windows and openings must face the room (INTERFACE.md section 1): flux crosses them from
-// their back to their front. A transition surface modelled the other way round would shoot the
-// sky's light out of the building and gather the room's. This finds them by looking along the
-// surface's normal both ways: the front should meet the interior, the back the outside.
+// Windows and openings must face the room (docs/scene-conventions.md, section 11): flux crosses
+// them from their back to their front. A transition surface modelled the other way round would
+// shoot the sky's light out of the building and gather the room's. This finds them by looking
+// along the surface's normal both ways: the front should meet the interior, the back the outside.
 #include <string>
 #include <vector>
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iomanip>
 #include <sstream>
 
@@ -13,10 +14,10 @@ namespace dayflux::sky {
 
 namespace {
 
-// The level of a sky with no availability model of its own, and of the default sky
-// (INTERFACE.md section 2): 10 klx, the customary reference overcast sky of daylight-factor work.
+// The level of a sky with no availability model of its own, and of the default sky (docs/method.md,
+// section 4.2): 10 klx, the customary reference overcast sky of daylight-factor work.
 constexpr double kDefaultDiffuseLux = 10000.0;
-// gensky's default turbidity (VALIDATION.md 2.3).
+// gensky's default turbidity (Radiance gensky, CIE clear sky).
 constexpr double kGenskyTurbidity = 2.45;
 // I_sc times the largest E0 of the year (perihelion, early January): no direct normal irradiance
 // at the ground can exceed it.
@@ -194,9 +195,19 @@ SunInfo resolveSun(const DaylightSpec& s) {
   return sun;
 }
 
-[[noreturn]] void sunNotUp(const SunInfo& sun, const std::string& what) {
-  fail(sun.from, "the sun is at altitude " + num(sun.altitude / kDeg, 4) +
-                     " deg, not above the horizon; " + what);
+[[noreturn]] void sunNotUp(const SunInfo& sun, const std::string& what, const DaylightSpec& spec) {
+  std::string when;
+  if (spec.year && spec.month && spec.day) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, " on %04d-%02d-%02d", *spec.year, *spec.month, *spec.day);
+    when = buf;
+    if (spec.hour && spec.minute) {
+      std::snprintf(buf, sizeof buf, " at %02d:%02d", *spec.hour, *spec.minute);
+      when += buf;
+    }
+  }
+  fail(sun.from, "the sun is at altitude " + num(sun.altitude / kDeg, 4) + " deg" + when +
+                     ", not above the horizon; " + what);
 }
 
 }  // namespace
@@ -234,9 +245,9 @@ double genskyClearZenithLuminance(double sun_altitude, double turbidity) {
   return std::max(0.0, 1000.0 * ((1.376 * turbidity - 1.81) * std::tan(a) + 0.38));
 }
 
-// The choices where neither INTERFACE.md nor the models themselves decide:
-//  - No --sky: cie-overcast at 10 klx diffuse horizontal, no sun, whatever the sun position
-//    (INTERFACE.md). An explicit --sky cie-overcast with a known sun uses gensky's Lz instead.
+// The choices the models themselves leave open (the table of docs/method.md, section 4.2):
+//  - No --sky: cie-overcast at 10 klx diffuse horizontal, no sun, whatever the sun position.
+//    An explicit --sky cie-overcast with a known sun uses gensky's Lz instead.
 //  - No sun position: fine for the skies whose shape ignores the sun (uniform, cie-overcast,
 //    iesna-overcast, cie:1/3/5); their level is then the 10 klx reference. Any other sky is an
 //    InputError on --sky.
@@ -292,7 +303,7 @@ DaylightConditions makeDaylight(const DaylightSpec& spec) {
     // input too. A zero sky instead would make every result silently black.
     if (sun.altitude <= 0)
       sunNotUp(sun, "the perez sky is defined only for a sun above it (use --sky none for a "
-                    "night scene)");
+                    "night scene)", spec);
     // A black sky under a risen sun is not weather, and epsilon divides by dhi.
     if (*spec.dhi <= 0)
       fail("--dhi", "diffuse horizontal irradiance must be above 0 with the sun up (the Perez "
@@ -310,6 +321,13 @@ DaylightConditions makeDaylight(const DaylightSpec& spec) {
     model = makeSkyModel(name, sun.known ? sun.altitude : kPi / 2, sun.known ? sun.azimuth : 0.0);
     if (model->sunDirection() && !sun.known)
       fail("--sky", name + " depends on the sun's position: " + kSunOptions);
+    // A sky shaped by the sun (or, for the IESNA skies, defined by it) means nothing with the sun
+    // down, whatever level it is given: solving one would give a daytime room at night.
+    const bool needs_sun = model->sunDirection() || name.rfind("iesna-", 0) == 0;
+    if (needs_sun && sun.known && sun.altitude <= 0)
+      sunNotUp(sun, "the " + name + " sky needs the sun above the horizon; use --sky none for a "
+                    "night scene, or a sky that does not depend on the sun (--sky cie-overcast "
+                    "--diffuse-horizontal-lux E) for a given level", spec);
   }
 
   // ---- its level (diffuse horizontal illuminance) and the sun's direct normal illuminance ----
@@ -329,7 +347,7 @@ DaylightConditions makeDaylight(const DaylightSpec& spec) {
   };
   auto ies = [&](IesSky kind, const char* label) {
     if (!spec.diffuse_horizontal_lux) {
-      if (!sun_up) sunNotUp(sun, level_from_sun_altitude);
+      if (!sun_up) sunNotUp(sun, level_from_sun_altitude, spec);
       diffuse = iesSkyHorizontalIlluminance(kind, sun.altitude);
       level_source = "IES RP-21";
     }
@@ -351,7 +369,7 @@ DaylightConditions makeDaylight(const DaylightSpec& spec) {
     // gensky's overcast zenith luminance with a known sun; the default sky, or no sun, keeps
     // the 10 klx reference level.
     if (!spec.diffuse_horizontal_lux && !default_sky && sun.known) {
-      if (!sun_up) sunNotUp(sun, level_from_sun_altitude);
+      if (!sun_up) sunNotUp(sun, level_from_sun_altitude, spec);
       diffuse = fromZenithLuminance(genskyOvercastZenithLuminance(sun.altitude));
       level_source = "gensky zenith luminance";
     }
@@ -361,7 +379,7 @@ DaylightConditions makeDaylight(const DaylightSpec& spec) {
     // singular). gensky's own sun level is replaced by the IES clear-sky Edn, the direct beam
     // that goes with the same Kittler sky in RP-21.
     if (!spec.diffuse_horizontal_lux) {
-      if (!sun_up) sunNotUp(sun, level_from_sun_altitude);
+      if (!sun_up) sunNotUp(sun, level_from_sun_altitude, spec);
       diffuse = fromZenithLuminance(genskyClearZenithLuminance(sun.altitude, kGenskyTurbidity));
       level_source = "gensky zenith luminance";
     }

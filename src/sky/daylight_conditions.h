@@ -28,8 +28,9 @@ struct DaylightSpec {
   double dew_point = 11.0;         // deg C, precipitable water for the Perez efficacy
   double ground_reflectance = 0.2;
   // True when --sky was on the command line. Without it the sky is cie-overcast at 10 000 lux
-  // diffuse horizontal whatever the sun (INTERFACE.md section 2); an explicit --sky cie-overcast
-  // with a known sun takes gensky's zenith luminance instead. Any other sky name counts as given.
+  // diffuse horizontal whatever the sun (docs/method.md, section 4.2); an explicit --sky
+  // cie-overcast with a known sun takes gensky's zenith luminance instead. Any other sky name
+  // counts as given.
   bool sky_given = false;
 };
 
@@ -67,7 +68,7 @@ std::string daylightFactorUnavailable(const DaylightConditions& daylight);
 
 // ---- daylight availability formulas used by makeDaylight (exposed for the tests) ----
 
-// IES RP-21-1984 (VALIDATION.md 2.4). Illuminances in lux, sun altitude in radians.
+// IES RP-21-1984, daylight availability. Illuminances in lux, sun altitude in radians.
 enum class IesSky { Clear, PartlyCloudy, Overcast };
 // Extraterrestrial illuminance 127.5 [1 + 0.034 cos(2 pi (J - 2) / 365)] klx for day of year J;
 // J = 0 (no date known) gives the annual mean, 127.5 klx.
@@ -79,7 +80,7 @@ double iesDirectNormalIlluminance(IesSky sky, double sun_altitude, int day_of_ye
 // 0.3 + 45.0 sin a, overcast 0.3 + 21.0 sin a (klx); sin a taken as 0 below the horizon.
 double iesSkyHorizontalIlluminance(IesSky sky, double sun_altitude);
 
-// Radiance gensky's zenith luminance (cd/m2), VALIDATION.md 2.2-2.3, never negative:
+// Radiance gensky's zenith luminance (cd/m2), never negative:
 // overcast 8.6 sin a + 0.123 kcd/m2; clear (1.376 T - 1.81) tan a + 0.38 kcd/m2 with the
 // altitude clamped to 87 deg as gensky does (tan a grows without bound at the zenith).
 double genskyOvercastZenithLuminance(double sun_altitude);

@@ -14,7 +14,7 @@ namespace {
 // the four numbers p1..p4 of p = p1 + p2 Z + Delta (p3 + p4 Z) (bin 1's c and d use other forms,
 // see perezCoefficients). The values are those of Radiance's gendaylit and gendaymtx, which agree
 // with each other and with at least six further ports; one port (astk) has a2 = -0.2215 for bin 3,
-// a transcription slip against everyone else's -0.2515 (VALIDATION.md section 9, item 5).
+// a transcription slip against everyone else's -0.2515.
 constexpr std::array<std::array<std::array<double, 4>, 5>, 8> kLuminance = {{
     {{{1.3525, -0.2576, -0.2690, -1.4366},
       {-0.7670, 0.0007, 1.2734, -0.1233},
@@ -68,7 +68,7 @@ constexpr EfficacyTable kGlobal = {{{96.63, -0.47, 11.50, -9.16},
                                     {88.34, 1.39, 6.06, -7.60},
                                     {78.63, 1.47, 4.93, -11.37},
                                     {99.65, 1.86, -4.46, -3.15}}};
-// Bin 3's c is -5.53 as in gendaylit and gendaymtx; ladybug has -5.52 (VALIDATION.md 9, item 6).
+// Bin 3's c is -5.53 as in gendaylit and gendaymtx; ladybug has -5.52.
 // We side with Radiance so that our skies compare with gendaylit's digit for digit; the
 // difference is 0.01 lm/W times cos Z, far below the model's own scatter.
 constexpr EfficacyTable kDiffuse = {{{97.24, -0.46, 12.00, -8.91},
@@ -117,8 +117,8 @@ constexpr double kMinCosZeta = 0.01;
 
 double kastenAirMass(double zenith) {
   // Kasten (1966), as Radiance; ladybug uses Kasten & Young (1989). The two differ by < 0.1 %
-  // below Z = 80 deg and by ~1 % at 88 deg: we keep Radiance's for comparability
-  // (VALIDATION.md 9, item 6). 93.885 - Z stays positive for Z <= 90 deg.
+  // below Z = 80 deg and by ~1 % at 88 deg: we keep Radiance's for comparability with
+  // gendaylit. 93.885 - Z stays positive for Z <= 90 deg.
   const double z_deg = zenith / kDeg;
   return 1.0 / (std::cos(zenith) + 0.15 * std::pow(93.885 - z_deg, -1.253));
 }
@@ -131,7 +131,7 @@ double spencerEccentricity(int day_of_year) {
 
 double precipitableWater(double dew_point) {
   // Perez 1990 eq. 3 (after Wright et al.), as gendaylit and gendaymtx; ladybug's 0.08 would give
-  // 2.37 cm instead of 2.00 cm at Td = 11 deg C (VALIDATION.md 9, item 6).
+  // 2.37 cm instead of 2.00 cm at Td = 11 deg C.
   return std::exp(0.07 * dew_point - 0.075);
 }
 
@@ -143,7 +143,7 @@ double perezClearness(double dni, double dhi, double zenith) {
 
 double perezBrightness(double dhi, double air_mass, double eccentricity) {
   // Normalised by the extraterrestrial irradiance of the day, I_sc E0, as Perez defines it and
-  // Radiance computes it; ladybug divides by a bare 1360 (VALIDATION.md 9, item 6).
+  // Radiance computes it; ladybug divides by a bare 1360.
   return dhi * air_mass / (kPerezSolarConstant * eccentricity);
 }
 
@@ -261,7 +261,8 @@ PerezParameters perezFromIrradiance(double dni, double dhi, double zenith, int d
   p.zenith_luminance_efficacy = k.zenith_luminance_per_dhi * dhi;
 
   // Normalise with the exact hemispherical integral, not gendaylit's sum over the 145 patch
-  // centres times 2 pi / 145, which biases Lz by +0.5..1 % (VALIDATION.md 3.5 and 9, item 7).
+  // centres times 2 pi / 145, which biases Lz by +0.5..1 % (docs/validation.md, Perez
+  // skies).
   // The integral does not depend on the sun's azimuth.
   const PerezSky model(p.coefficients, kPi / 2 - zenith, 0.0);
   p.lv_zenith = model.relativeLuminance({0, 0, 1});

@@ -1,10 +1,11 @@
 #pragma once
-// The Perez all-weather sky (VALIDATION.md section 3): sky parameters and luminous efficacy
+// The Perez all-weather sky (docs/method.md, section 4.2): sky parameters and luminous efficacy
 // from irradiance (Perez, Ineichen, Seals, Michalsky & Stewart 1990, Solar Energy 44(5)), and the
 // relative luminance distribution (Perez, Seals & Michalsky 1993, Solar Energy 50(3) with the
 // erratum 51(5)). Constants and choices follow Radiance's gendaylit / gendaymtx, so that our
-// skies can be compared with theirs; where the published ports disagree (VALIDATION.md section 9,
-// items 5-7) the choice is stated next to the constant in perez.cpp.
+// skies can be compared with theirs; where the published ports disagree (a coefficient, the
+// efficacy, the air mass, the normalisation) the choice is stated next to the constant in
+// perez.cpp.
 #include <optional>
 #include <string>
 

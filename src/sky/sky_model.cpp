@@ -13,7 +13,7 @@ namespace dayflux::sky {
 
 namespace {
 
-// ISO 15469:2004 table, rows in type order (VALIDATION.md 2.1). Not the variant tables some
+// ISO 15469:2004 / CIE S 011 table, rows in type order. Not the variant tables some
 // codes carry (different types 6-15, e = 0.35 for type 7, an extra "type 16").
 constexpr std::array<CieSkyParameters, 15> kCieTable = {{
     {4.0, -0.70, 0, -1.0, 0.00},    // 1  I/1

@@ -1,5 +1,5 @@
 #pragma once
-// Sky luminance distributions (VALIDATION.md sections 2 and 3). A SkyModel gives relative
+// Sky luminance distributions (docs/method.md, section 4.2). A SkyModel gives relative
 // luminance over the upper hemisphere; a Sky scales it to an absolute diffuse horizontal
 // illuminance. Both are pure functions of direction: evaluated per hemicube cell and integrated
 // over Tregenza patches, never sampled only at patch centres.
@@ -28,7 +28,7 @@ class SkyModel {
   virtual std::optional<Enu> sunDirection() const { return std::nullopt; }
 };
 
-// ISO 15469 / CIE S 011 general sky parameters (VALIDATION.md 2.1, the ISO table).
+// ISO 15469 / CIE S 011 general sky parameters (the ISO 15469:2004 table).
 struct CieSkyParameters {
   double a, b;     // gradation
   double c, d, e;  // indicatrix

@@ -1,5 +1,5 @@
-// NREL Solar Position Algorithm, after Reda and Andreas (2004), NREL/TP-560-34302, with the step
-// numbering of VALIDATION.md section 1.1. The periodic terms are those of the report's appendix
+// NREL Solar Position Algorithm, after Reda and Andreas (2004), NREL/TP-560-34302, its steps
+// numbered in order below. The periodic terms are those of the report's appendix
 // (an abridged VSOP87 for the Earth and the IAU 1980 nutation series).
 #include "sky/solar_position.h"
 

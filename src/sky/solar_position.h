@@ -1,6 +1,6 @@
 #pragma once
 // Solar position by the NREL Solar Position Algorithm (Reda and Andreas 2004, NREL/TP-560-34302),
-// accurate to +-0.0003 deg for years -2000..6000. See VALIDATION.md section 1.
+// accurate to +-0.0003 deg for years -2000..6000. See docs/validation.md, Solar position.
 namespace dayflux::sky {
 
 struct SpaInput {
@@ -38,7 +38,7 @@ struct SpaResult {
   double incidence = 0;                  // on the surface given by slope / azm_rotation (deg)
   double eot = 0;                        // equation of time (minutes)
 
-  // Further steps of the report's worked example (VALIDATION.md 1.2), kept last so that the
+  // Further steps of the report's worked example (Reda and Andreas 2004), kept last so that the
   // layout above is unchanged.
   double theta = 0, beta = 0;            // geocentric longitude, latitude (deg)
   double x0 = 0, x1 = 0, x2 = 0, x3 = 0, x4 = 0;  // nutation arguments (deg)

@@ -1,7 +1,7 @@
 #pragma once
 // The sky dome discretisations: Tregenza's 145 patches (Radiance ordering: patch 1 due north on
 // the lowest band, numbering eastward, band by band, zenith last) and Reinhart's MF:n
-// subdivisions. VALIDATION.md section 4.
+// subdivisions (Tregenza 1987; Reinhart MF:n as in Radiance's reinhart.cal).
 #include <vector>
 
 #include "sky/sky_model.h"

@@ -1,5 +1,5 @@
-// INTERFACE.md section 4 from the outside: every kind of bad input gets one line on stderr that
-// names the file or option, exit status 2, and no result files.
+// README.md's note on bad input, from the outside: every kind of bad input gets one line on
+// stderr that names the file or option, exit status 2, and no result files.
 #include <doctest/doctest.h>
 
 #include <algorithm>

@@ -2,6 +2,7 @@
 // every promised file is there.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -33,15 +34,24 @@ TEST_CASE("cli: the grid's EXR illuminance map equals sensors.csv exactly") {
   std::istringstream csv(readFile(out.path() / "sensors.csv"));
   std::string line;
   std::getline(csv, line);
+  // Pixels with no grid point are invalid and 0; a flagged point is invalid and NaN, and its
+  // row has no number.
   size_t matched = 0;
   for (int y = 0; y < rows; ++y) {
     for (int x = 0; x < columns; ++x) {
-      if (!exr.image.isValid(x, y)) continue;
+      const bool flagged = std::isnan(exr.image.at(x, y));
+      if (!exr.image.isValid(x, y) && !flagged) continue;
       REQUIRE(std::getline(csv, line));
       std::vector<std::string> fields;
       std::stringstream ls(line);
       for (std::string f; std::getline(ls, f, ',');) fields.push_back(f);
-      REQUIRE(fields.size() >= 7);
+      REQUIRE(fields.size() == 9);
+      CHECK((fields[8] != "ok") == flagged);
+      if (flagged) {
+        CHECK(fields[6].empty());
+        continue;
+      }
+      CHECK(exr.image.isValid(x, y));
       CHECK(exr.image.at(x, y) == float(std::stod(fields[6])));
       ++matched;
     }

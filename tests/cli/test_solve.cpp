@@ -1,4 +1,4 @@
-// The command line's results: the files INTERFACE.md section 3 promises, and the same bits for
+// The command line's results: the files README.md promises (Results), and the same bits for
 // the same input.
 #include <doctest/doctest.h>
 
@@ -32,10 +32,11 @@ TEST_CASE("cli: a solve writes sensors.csv in input order and summary.json") {
   std::istringstream lines(csv);
   std::string line;
   std::getline(lines, line);
-  CHECK(line == "x,y,z,dx,dy,dz,illuminance_lux,daylight_factor_pct");
+  CHECK(line == "x,y,z,dx,dy,dz,illuminance_lux,daylight_factor_pct,status");
   std::getline(lines, line);
   CHECK(line.rfind("1,0.8,1,0,1,0,", 0) == 0);
-  CHECK(line.back() == ',');  // no daylight factor without a daylight sky
+  CHECK(line.size() > 4);
+  CHECK(line.substr(line.size() - 4) == ",,ok");  // no daylight factor without a daylight sky
   std::getline(lines, line);
   CHECK(line.rfind("0.5,0.8,0.5,0,1,0,", 0) == 0);
   std::getline(lines, line);
@@ -103,7 +104,9 @@ TEST_CASE("cli: daylight factors only under overcast or uniform skies with no su
     std::string line;
     std::getline(lines, line);
     std::getline(lines, line);
-    CHECK((line.back() != ',') == sky.defined);
+    // The daylight factor is the field before the trailing status.
+    CHECK(line.rfind(",ok") == line.size() - 3);
+    CHECK((line[line.size() - 4] != ',') == sky.defined);
     const auto summary = nlohmann::json::parse(readFile(std::filesystem::path(dir) / "summary.json"));
     CHECK(summary["sky"]["daylight_factor_defined"] == sky.defined);
     CHECK(summary["sky"].contains("daylight_factor_note") == !sky.defined);

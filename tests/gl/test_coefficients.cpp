@@ -44,7 +44,7 @@ SolveRequest settings() {
 
 }  // namespace
 
-TEST_CASE("coefficients: an unobstructed upward sensor's coefficient for each patch is its cosine-weighted solid angle (VALIDATION 8.4)") {
+TEST_CASE("coefficients: an unobstructed upward sensor's coefficient for each patch is its cosine-weighted solid angle") {
   const std::vector<Sensor> sensors{{{40, 25, 40}, {0, 1, 0}}};  // far above and beside the room
   annual::CoefficientRequest q;
   q.solve = settings();

@@ -1,4 +1,5 @@
-// Sky components through openings and windows in a black room against VALIDATION 5.2 and 5.3,
+// Sky components through openings and windows in a black room (CIE 171:2006 test-case types;
+// docs/validation.md, Daylight through openings) against published values and a quadrature,
 // with the glazing's angular transmittance for the glazed cases.
 #include <doctest/doctest.h>
 
@@ -122,7 +123,7 @@ std::vector<double> solveSensors(const Scene& scene, Sky sky, const std::vector<
 
 }  // namespace
 
-TEST_CASE("daylight: sky component under a 1 x 1 m roof opening (VALIDATION 5.2)") {
+TEST_CASE("daylight: sky component under a 1 x 1 m roof opening (CIE 171:2006 test-case type)") {
   struct Row {
     double h, uniform, overcast;
   };
@@ -153,7 +154,7 @@ TEST_CASE("daylight: sky component under a 1 x 1 m roof opening (VALIDATION 5.2)
   }
 }
 
-TEST_CASE("daylight: sky component off the axis of a roof opening, h = 3 m (VALIDATION 5.2)") {
+TEST_CASE("daylight: sky component off the axis of a roof opening, h = 3 m (CIE 171:2006 test-case type)") {
   const Scene scene = roofRoom(4, false);
   const std::vector<Sensor> s{{{0.5, 1, 0}, {0, 1, 0}}, {{1, 1, 0}, {0, 1, 0}}, {{2, 1, 0}, {0, 1, 0}}};
   const double u_expected[] = {3.2408, 2.7989, 1.6911}, o_expected[] = {4.1085, 3.4668, 1.9358};
@@ -171,7 +172,7 @@ TEST_CASE("daylight: sky component off the axis of a roof opening, h = 3 m (VALI
   }
 }
 
-TEST_CASE("daylight: the reference quadrature reproduces VALIDATION 5.2 (a check of the check)") {
+TEST_CASE("daylight: the reference quadrature reproduces the roof opening's published values (a check of the check)") {
   const glm::dvec3 o(-0.5, 4, -0.5), u(1, 0, 0), v(0, 0, 1);
   CHECK(100 * skyComponent(Sky::Uniform, {0, 1, 0}, {0, 1, 0}, o, u, v, noLoss) ==
         doctest::Approx(3.4107).epsilon(1e-4).scale(0));
@@ -231,7 +232,7 @@ Scene facadeRoom(double w, double h, bool glass) {
 }
 }  // namespace
 
-TEST_CASE("daylight: sky component beside a facade opening (VALIDATION 5.3)") {
+TEST_CASE("daylight: sky component beside a facade opening (CIE 171:2006 test-case type)") {
   struct Row {
     double w, h, d, uniform, overcast;
   };

@@ -1,5 +1,5 @@
-// Hemicube form factors against the closed forms of VALIDATION.md section 6, at the default
-// hemicube resolution.
+// Hemicube form factors against closed forms (Hottel's rectangles, Lambert's contour integral;
+// docs/validation.md, Form factors), at the default hemicube resolution.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -113,7 +113,8 @@ TEST_CASE("hemicube: perpendicular unit squares sharing an edge (0.200044)") {
 }
 
 TEST_CASE("hemicube: reciprocity of perpendicular rectangles 1 x 2 and 1 x 1") {
-  // l = 1, w = 2, h = 1: F12 = 0.116426, F21 = 0.232853 (VALIDATION 6.4).
+  // l = 1, w = 2, h = 1: F12 = 0.116426, F21 = 0.232853 (the closed form for
+  // perpendicular rectangles with a common edge).
   Setup s(perpendicular(1, 2, 1), 1.0 / 12);
   const double f12 = s.surfaceToSurface(0, 1), f21 = s.surfaceToSurface(1, 0);
   CHECK_VALIDATION(kHottel, "perpendicular 1 x 2 to 1 x 1", f12, 0.116426, 0.005);

@@ -1,9 +1,9 @@
 // Perez skies checked apart from the code: a black room lit through a facade or a roof opening
 // under skies built from direct normal / diffuse horizontal irradiance, every sensor's diffuse
 // illuminance against the continuous 1993 luminance model integrated over the opening
-// (tests/perez_reference.h, written from VALIDATION.md 3.2-3.4 without src/sky), and the direct
-// sun against the efficacy model's direct normal illuminance where the sun is seen. The sky is
-// normalised by the reference's own integral of the whole dome.
+// (tests/perez_reference.h, written from Perez et al. 1990 and 1993 without src/sky), and the
+// direct sun against the efficacy model's direct normal illuminance where the sun is seen. The sky
+// is normalised by the reference's own integral of the whole dome.
 //
 // Frames: scene +Y up, -Z north (the default --north 0); the facade opening looks north, so a
 // sun at azimuth 15 deg is in front of it and one at 200 deg behind it.
@@ -65,7 +65,7 @@ const SkyCase kFacadeSkies[] = {
     {"clear, bin 7", 800, 90, 60, 200, 14, 7},
     {"clear, bin 8", 850, 70, 55, 200, 14, 8},
 };
-// The worked examples of VALIDATION 3.5, under a roof light (their suns are higher).
+// The worked examples of tests/test_perez.cpp, under a roof light (their suns are higher).
 const SkyCase kRoofSkies[] = {
     {"example 1 (bin 7)", 600, 120, 40, 172, 11, 7},
     {"example 2 (bin 1)", 0, 100, 60, 355, 5, 1},
@@ -139,9 +139,9 @@ double refDiffuse(const RefSky& sky, const Opening& w, const Sensor& s) {
   return refDiffuse(sky, w, s, [](double) { return 1.0; });
 }
 
-// The pane of VALIDATION 7.1 (n = 1.52, normal transmittance 0.88: internal transmissivity
-// 0.958415), incoherent multiple reflections per polarisation, written here again so that the
-// glazed case does not lean on src/daylight/glazing.
+// The Fresnel pane of docs/validation.md, Glazing (n = 1.52, normal transmittance 0.88: internal
+// transmissivity 0.958415), incoherent multiple reflections per polarisation, written here again so
+// that the glazed case does not lean on src/daylight/glazing.
 double paneTransmittance(double cos_i) {
   const double n = 1.52, tau_n = 0.958415;
   const double sin_t = std::sqrt(std::max(0.0, 1 - cos_i * cos_i)) / n;
@@ -353,7 +353,7 @@ std::vector<Sensor> facadeSensors(const glm::dvec3& sun, bool front) {
 
 }  // namespace
 
-TEST_CASE("perez sky: the reference reproduces VALIDATION 3.5 (a check of the check)") {
+TEST_CASE("perez sky: the reference reproduces the Perez worked examples (a check of the check)") {
   struct Printed {
     double epsilon, delta;
     int bin;
@@ -398,8 +398,9 @@ TEST_CASE("perez sky: the reference reproduces VALIDATION 3.5 (a check of the ch
 
 TEST_CASE("perez sky: the cone quadrature against closed forms and against itself") {
   // A uniform sky of unit luminance through a facade opening gives pi times the view factor:
-  // VALIDATION 5.3 (1 x 1 m, D = 1 m, point opposite the sill's centre: 7.1093 %), and under a
-  // roof opening 5.2 (1 x 1 m, h = 3 m: 3.4107 %), wherever the pole of the polar coordinates is.
+  // docs/validation.md, Daylight through openings (facade: 1 x 1 m, D = 1 m, point opposite the
+  // sill's centre: 7.1093 %; roof opening: 1 x 1 m, h = 3 m: 3.4107 %), wherever the pole of the
+  // polar coordinates is.
   const Opening facade{{-0.5, 0, -1}, {1, 0, 0}, {0, 1, 0}};
   const Opening roof{{-0.5, 3, -0.5}, {1, 0, 0}, {0, 0, 1}};
   const Sensor at_sill{{0, 0, 0}, {0, 1, 0}};

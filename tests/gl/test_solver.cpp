@@ -1,5 +1,5 @@
-// The solver's energy balance in a closed box (VALIDATION 6.6) and the hybrid step's removal of
-// mottling on a finely meshed floor.
+// The solver's energy balance in a closed box (E = phi / (A (1 - rho)); docs/validation.md,
+// Interreflection) and the hybrid step's removal of mottling on a finely meshed floor.
 #include <doctest/doctest.h>
 
 #include <cmath>

@@ -1,0 +1,49 @@
+#pragma once
+// The check every model gets before it is solved (and `dayflux check` prints): what the model
+// is, what is wrong with it, and what was done about it. What is unambiguous is fixed, and said
+// (closed shells turned inside out); what is not is a warning, or an error that stops the run,
+// each naming the surface or material and where it is.
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "scene/scene.h"
+
+namespace dayflux {
+
+struct ModelProblem {
+  enum class Severity { Note, Warning, Error };
+  Severity severity = Severity::Warning;
+  std::string message;  // one line: what, where (node/material name, position), what to do
+};
+
+struct ModelReport {
+  // What the model is.
+  size_t interior_surfaces = 0, exterior_surfaces = 0, windows = 0, openings = 0;
+  size_t luminous_surfaces = 0;
+  size_t rooms = 0;  // closed groups of interior surfaces (shells), and open ones counted apart
+  size_t open_groups = 0;
+  glm::dvec3 bounds_low{0}, bounds_high{0};
+  // The rooms' own bounds (interior surfaces, windows and openings), without the exterior: a
+  // ground plane or a neighbouring block does not make a sensor 30 m away part of the rooms.
+  glm::dvec3 rooms_low{0}, rooms_high{0};
+  std::vector<ModelProblem> problems;
+
+  bool hasErrors() const;
+  size_t count(ModelProblem::Severity s) const;
+  void add(ModelProblem::Severity s, std::string message);
+};
+
+struct ModelCheckOptions {
+  bool fix_orientation = true;  // turn closed shells that face outwards round
+};
+
+// Checks `scene` and fixes what is unambiguous in place (the report says what). Materials with
+// values glTF forbids are errors; metallic, glossy, textured and blended materials warnings.
+ModelReport checkModel(Scene& scene, const ModelCheckOptions& options = {});
+
+// The report as lines for a terminal: a summary of what the model is, then every problem.
+std::vector<std::string> formatReport(const ModelReport& report);
+
+}  // namespace dayflux
