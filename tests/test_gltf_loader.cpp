@@ -933,3 +933,33 @@ TEST_CASE("gltf errors: a data URI that is not base64") {
   CHECK_MESSAGE(contains(e, "buffers[0]: cannot decode the data URI"), e);
   CHECK_MESSAGE(e.size() < 200, e);
 }
+
+TEST_CASE("gltf: metallic, glossy and alpha-blended materials are warned about, each by name") {
+  TempDir dir("gltf-matte");
+  Doc d;
+  for (int i = 0; i < 4; ++i) d.mesh(prim(d.positions(kTriangle), -1, -1, i));
+  for (int i = 0; i < 4; ++i) d.node("{\"mesh\":" + std::to_string(i) + "}");
+  d.scenes = R"([{"nodes":[0,1,2,3]}])";
+  d.materials = {
+      R"({"name":"Steel","pbrMetallicRoughness":{"metallicFactor":0.9,"roughnessFactor":0.5}})",
+      R"({"name":"Lacquer","pbrMetallicRoughness":{"metallicFactor":0,"roughnessFactor":0.1}})",
+      R"({"name":"Veil","alphaMode":"BLEND","pbrMetallicRoughness":{"metallicFactor":0}})",
+      R"({"name":"Plaster","pbrMetallicRoughness":{"baseColorFactor":[0.6,0.6,0.6,1],"metallicFactor":0,"roughnessFactor":0.9}})"};
+  const Scene s = loadText(dir, "matte.gltf", d.gltf());
+  CHECK(countWarnings(s, "material 'Steel': metallic (metallicFactor 0.9); treated as a matte") == 1);
+  CHECK(countWarnings(s, "material 'Lacquer': glossy (roughnessFactor 0.1); treated as matte") == 1);
+  CHECK(countWarnings(s, "material 'Veil': alphaMode BLEND without KHR_materials_transmission; "
+                         "treated as opaque") == 1);
+  CHECK(countWarnings(s, "'Plaster'") == 0);
+}
+
+TEST_CASE("gltf errors: a reflectance above 1 is refused naming the material and the value") {
+  TempDir dir("gltf-bright");
+  Doc d;
+  d.mesh(prim(d.positions(kTriangle), -1, -1, 0));
+  d.node(R"({"mesh":0})");
+  d.materials = {R"({"name":"Snow","pbrMetallicRoughness":{"baseColorFactor":[0.9,1.5,0.9,1]}})"};
+  const std::string e = errorOfText(dir, "bright.gltf", d.gltf());
+  CHECK_MESSAGE(contains(e, "materials[0].pbrMetallicRoughness.baseColorFactor: material 'Snow': "
+                            "component 1 is 1.5, above 1"), e);
+}

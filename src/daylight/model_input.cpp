@@ -13,11 +13,14 @@ namespace dayflux {
 
 namespace {
 
-glm::dvec3 fromUp(const glm::dvec3& p, char up) { return up == 'z' ? glm::dvec3(p.x, p.z, -p.y) : p; }
+glm::dvec3 fromUp(const glm::dvec3& p, char up) { return up == 'z' ? glm::dvec3(p.x, p.z, 0.0 - p.y) : p; }
+
+std::string axisName(char up) { return up == 'z' ? "+Z" : "+Y"; }
 
 std::string at(const glm::dvec3& p) {
+  auto tidy = [](double v) { return std::abs(v) < 0.005 ? 0.0 : v; };
   char buf[96];
-  std::snprintf(buf, sizeof buf, "(%.2f, %.2f, %.2f)", p.x, p.y, p.z);
+  std::snprintf(buf, sizeof buf, "(%.2f, %.2f, %.2f)", tidy(p.x), tidy(p.y), tidy(p.z));
   return buf;
 }
 
@@ -73,23 +76,26 @@ std::vector<Sensor> readSensorsFor(const SolveRequest& request, const ModelRepor
   auto place = [&](const Sensor& s, char up) {
     return Sensor{units * fromUp(s.position, up), glm::normalize(fromUp(s.direction, up))};
   };
+  const char up = request.sensors_up_axis ? request.sensors_up_axis : request.up_axis;
   std::vector<Sensor> sensors;
-  for (const Sensor& s : read) sensors.push_back(place(s, request.sensors_up_axis));
-  // Points that fit the model only when read with +Z up were written by a Z-up tool.
-  if (request.sensors_up_axis == 'y' && request.up_axis == 'y' && !sensors.empty()) {
-    const double margin = 0.25;
-    size_t as_given = 0, as_z_up = 0;
-    for (const Sensor& s : read) {
-      as_given += within(place(s, 'y').position, report.rooms_low, report.rooms_high, margin);
-      as_z_up += within(place(s, 'z').position, report.rooms_low, report.rooms_high, margin);
-    }
-    if (2 * as_given < sensors.size() && 10 * as_z_up >= 9 * sensors.size()) {
-      throw InputError(request.sensors_file, "",
-                       std::to_string(sensors.size() - as_given) + " of " +
-                           std::to_string(sensors.size()) +
-                           " points lie outside the model as read with +Y up, and all fit it with "
-                           "+Z up (as Honeybee and Radiance write them): give --sensors-up z");
-    }
+  for (const Sensor& s : read) sensors.push_back(place(s, up));
+  // Points that fit the rooms only when read with the other axis up were written in another
+  // frame: a Z-up tool's file (Honeybee, Radiance) with a Y-up glTF, or the other way round.
+  const char other = up == 'y' ? 'z' : 'y';
+  const double margin = 0.25;
+  size_t as_read = 0, as_other = 0;
+  for (const Sensor& s : read) {
+    as_read += within(place(s, up).position, report.rooms_low, report.rooms_high, margin);
+    as_other += within(place(s, other).position, report.rooms_low, report.rooms_high, margin);
+  }
+  if (!sensors.empty() && 2 * as_read < sensors.size() && 10 * as_other >= 9 * sensors.size()) {
+    throw InputError(request.sensors_file, "",
+                     std::to_string(sensors.size() - as_read) + " of " + std::to_string(sensors.size()) +
+                         " points lie outside the rooms as read with " + axisName(up) + " up, and " +
+                         (as_other == sensors.size() ? "all" : "most") + " fit them with " +
+                         axisName(other) + " up" +
+                         (other == 'z' ? " (as Honeybee and Radiance write them)" : "") +
+                         ": give --sensors-up " + other);
   }
   return sensors;
 }

@@ -208,6 +208,8 @@ int CheckResult::exitStatus(bool strict) const {
 }
 
 CheckResult runCheck(const SolveRequest& request, Progress& progress) {
+  // The sky is part of the run being checked: a sunny sky at night is refused here as by solve.
+  sky::makeDaylight(request.daylight);
   CheckResult out;
   progress.begin("loading " + request.scene_path);
   Scene scene = loadGltf(request.scene_path);

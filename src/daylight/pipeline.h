@@ -40,7 +40,7 @@ struct SolveRequest {
   // write +Z up). Applied on loading, before anything else.
   double units_to_metres = 1;
   char up_axis = 'y';
-  char sensors_up_axis = 'y';
+  char sensors_up_axis = 0;  // 0: as the model's (--up)
   // Every warning of the model check is an error (--strict).
   bool strict = false;
 };

@@ -44,6 +44,18 @@ constexpr int kMaxSignalFolders = 16;
 char g_signal_folders[kMaxSignalFolders][4096];
 volatile std::sig_atomic_t g_signal_folder_count = 0;
 
+// The same for the files staged so far (their partial names), which go first.
+constexpr int kMaxSignalFiles = 128;
+char g_signal_files[kMaxSignalFiles][4096];
+volatile std::sig_atomic_t g_signal_file_count = 0;
+
+void publishStagedForSignals(const std::string& path) {
+  const int n = g_signal_file_count;
+  if (n == kMaxSignalFiles || path.size() >= sizeof g_signal_files[0]) return;
+  std::memcpy(g_signal_files[n], path.c_str(), path.size() + 1);
+  g_signal_file_count = n + 1;
+}
+
 void publishForSignals(const std::vector<std::string>& folders) {
   g_signal_folder_count = 0;
   int n = 0;
@@ -58,6 +70,8 @@ void publishForSignals(const std::vector<std::string>& folders) {
 }  // namespace
 
 void OutputFiles::removeCreatedFoldersNow() noexcept {
+  // unlink and rmdir are async-signal-safe; the folders go only once empty.
+  for (int i = g_signal_file_count - 1; i >= 0; --i) unlink(g_signal_files[i]);
   for (int i = g_signal_folder_count - 1; i >= 0; --i) rmdir(g_signal_folders[i]);
 }
 
@@ -124,6 +138,7 @@ OutputFiles::OutputFiles(const std::string& dir) : dir_(dir) {
 
 OutputFiles::~OutputFiles() {
   if (!created_.empty()) g_signal_folder_count = 0;
+  g_signal_file_count = 0;
   std::error_code ec;
   for (const auto& [tmp, final_name] : staged_) fs::remove(tmp, ec);
   if (committed_) return;
@@ -136,6 +151,7 @@ std::string OutputFiles::stage(const std::string& name) {
   const std::string tmp =
       (fs::path(dir_) / ("." + name + ".partial-" + std::to_string(getpid()))).string();
   staged_.emplace_back(tmp, (fs::path(dir_) / name).string());
+  publishStagedForSignals(tmp);
   return tmp;
 }
 
@@ -180,6 +196,7 @@ void OutputFiles::commit() {
   staged_.clear();
   stale_.clear();
   committed_ = true;
+  g_signal_file_count = 0;
   if (!created_.empty()) g_signal_folder_count = 0;
 }
 

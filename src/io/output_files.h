@@ -36,8 +36,8 @@ class OutputFiles {
   // Files of an earlier result that commit() removes (for the tests and the messages).
   const std::vector<std::string>& staleFiles() const { return stale_; }
 
-  // For a handler of SIGINT or SIGTERM (async-signal-safe): removes the folders that the
-  // OutputFiles alive now created, where they are still empty, as its destructor would have.
+  // For a handler of SIGINT or SIGTERM (async-signal-safe): removes the files staged so far and
+  // the folders that the OutputFiles alive now created, as its destructor would have.
   static void removeCreatedFoldersNow() noexcept;
 
  private:

@@ -21,9 +21,12 @@ void ModelReport::add(ModelProblem::Severity s, std::string message) {
 
 namespace {
 
+// Rounded to the centimetre, and never "-0.00" for what a rotation left a hair below zero.
+double tidy(double v) { return std::abs(v) < 0.005 ? 0.0 : v; }
+
 std::string at(const glm::dvec3& p) {
   char buf[96];
-  std::snprintf(buf, sizeof buf, "(%.2f, %.2f, %.2f)", p.x, p.y, p.z);
+  std::snprintf(buf, sizeof buf, "(%.2f, %.2f, %.2f)", tidy(p.x), tidy(p.y), tidy(p.z));
   return buf;
 }
 
@@ -70,7 +73,7 @@ const glm::dvec3& cornerOf(const Scene& scene, const Ref& r, int k) {
   return scene.surfaces[r.surface].triangles[r.triangle].p[k];
 }
 
-Shells findShells(Scene& scene, bool (*wanted)(Role)) {
+Shells findShells(Scene& scene, bool (*wanted)(Role), bool fix) {
   Shells sh;
   std::unordered_map<Key, uint32_t, KeyHash> ids;
   for (uint32_t s = 0; s < scene.surfaces.size(); ++s) {
@@ -154,6 +157,7 @@ Shells findShells(Scene& scene, bool (*wanted)(Role)) {
   for (uint32_t t = 0; t < sh.tris.size(); ++t) {
     if (!flip[t]) continue;
     sh.turned.push_back(t);
+    if (!fix) continue;
     Triangle& tri = scene.surfaces[sh.tris[t].surface].triangles[sh.tris[t].triangle];
     std::swap(tri.p[1], tri.p[2]);
     std::swap(sh.vertex[3 * t + 1], sh.vertex[3 * t + 2]);
@@ -231,18 +235,17 @@ std::string surfaceNames(const Scene& scene, const Shells& sh, size_t shell) {
   return names;
 }
 
-// The nearest of the shells' triangles that a ray from p along d meets, other than those of
-// `skip`: its index, and whether the ray meets its front. -1 when it meets none.
+// The nearest triangle of an open group (not a closed shell) that a ray from p along d meets: its
+// index, and whether the ray meets its front. -1 when it meets none.
 struct RayHit {
   int triangle = -1;
   bool front = false;
 };
-RayHit nearestHit(const Scene& scene, const Shells& sh, const std::vector<int>& shell_of,
-                  int skip, const glm::dvec3& p, const glm::dvec3& d) {
+RayHit nearestOpenHit(const Scene& scene, const Shells& sh, const glm::dvec3& p, const glm::dvec3& d) {
   RayHit hit;
   double best = 1e300;
   for (uint32_t t = 0; t < sh.tris.size(); ++t) {
-    if (shell_of[t] == skip) continue;
+    if (sh.closed[size_t(sh.shell_of[t])]) continue;
     const glm::dvec3 &a = cornerOf(scene, sh.tris[t], 0), &b = cornerOf(scene, sh.tris[t], 1),
                      &c = cornerOf(scene, sh.tris[t], 2);
     const glm::dvec3 e1 = b - a, e2 = c - a, q = glm::cross(d, e2);
@@ -263,17 +266,18 @@ RayHit nearestHit(const Scene& scene, const Shells& sh, const std::vector<int>& 
   return hit;
 }
 
-// Whether a closed shell stands among the fronts of other room surfaces (a desk in an office
-// whose walls meet its windows at T-junctions, so that the office is no closed shell itself):
-// most of the axis directions from its middle meet the front of another surface first.
-bool amongFronts(const Scene& scene, const Shells& sh, const std::vector<int>& shell_of,
-                 size_t shell, const glm::dvec3& middle) {
+// Whether a closed shell stands among the fronts of open room surfaces (a desk in an office whose
+// walls meet its windows at T-junctions, so that the office is no closed shell itself): most of
+// the axis directions from its middle meet the front of an open group first. Other closed shells
+// are looked through: their own orientation is what is being decided (a block of rooms all
+// exported inside out show each other their fronts), and the furniture beside a desk is no room.
+bool amongFronts(const Scene& scene, const Shells& sh, const glm::dvec3& middle) {
   static const glm::dvec3 directions[] = {
       {1, 0.013, 0.007},  {-1, 0.011, -0.009}, {0.012, 1, 0.008},
       {-0.007, -1, 0.01}, {0.009, -0.012, 1},  {-0.011, 0.006, -1}};
   int fronts = 0;
   for (const auto& d : directions) {
-    const RayHit h = nearestHit(scene, sh, shell_of, int(shell), middle, glm::normalize(d));
+    const RayHit h = nearestOpenHit(scene, sh, middle, glm::normalize(d));
     fronts += h.triangle >= 0 && h.front;
   }
   return fronts >= 4;
@@ -361,12 +365,14 @@ double areaOf(const Scene& scene, const Shells& sh, size_t shell) {
   return a;
 }
 
-// Gaps to the sky: edges of a room's envelope (an open group of room surfaces, interior ones
-// among them, at least a fifth the size of the largest group: not a loose panel or shelf) that
-// no other room surface comes within a centimetre of. A roof left out, a wall short of the
-// ceiling, a face missing from a wall: the light of the sky would come in there as well as
-// through the windows. A T-junction, a window set into a hole, walls that overlap at a corner:
-// another surface touches the edge, which is no gap.
+// Gaps to the sky: edges of a room's envelope that no other room surface comes within a
+// centimetre of. A roof left out, a wall short of the ceiling, a face missing from a wall: the
+// light of the sky would come in there as well as through the windows. A T-junction, a window
+// set into a hole, walls that overlap at a corner: another surface touches the edge, which is no
+// gap. The envelope is every open group of room surfaces, interior ones among them, that is at
+// least a fifth the size of the largest group or has most of its open edges touched by others (a
+// wall joined to its neighbours at T-junctions); a loose panel or shelf, touched along one edge
+// at most, is not checked.
 // Returns the number of envelopes (rooms that are not closed shells).
 size_t reportGaps(const Scene& scene, const Shells& rooms, ModelReport& report) {
   constexpr double touch = 0.01, envelope_share = 0.2;
@@ -377,44 +383,57 @@ size_t reportGaps(const Scene& scene, const Shells& rooms, ModelReport& report) 
     area[s] = areaOf(scene, rooms, s);
     largest = std::max(largest, area[s]);
   }
-  std::vector<bool> envelope(rooms.members.size(), false);
-  size_t envelopes = 0;
+  size_t envelopes = 0, edges = 0;
+  double length = 0, longest = 0;
+  const Shells::Edge* example = nullptr;
+  std::vector<uint32_t> surfaces;
   for (size_t s = 0; s < rooms.members.size(); ++s) {
-    if (rooms.closed[s] || area[s] < envelope_share * largest) continue;
+    if (rooms.closed[s]) continue;
+    bool interior = false;
     for (uint32_t t : rooms.members[s]) {
-      if (scene.surfaces[rooms.tris[t].surface].role == Role::Interior) envelope[s] = true;
+      interior = interior || scene.surfaces[rooms.tris[t].surface].role == Role::Interior;
     }
-    envelopes += envelope[s];
-  }
-  for (size_t s = 0; s < rooms.members.size(); ++s) {
-    if (!envelope[s]) continue;
-    size_t edges = 0;
-    double length = 0, longest = 0;
-    const Shells::Edge* example = nullptr;
+    if (!interior) continue;
+    std::vector<const Shells::Edge*> open;
+    double open_length = 0, all_length = 0;
     for (const Shells::Edge& e : rooms.open_edges[s]) {
-      bool open = false;
+      bool gap = false;
       for (double f : {0.1, 0.3, 0.5, 0.7, 0.9}) {
-        open = open || !grid.touched(e.a + f * (e.b - e.a), e.triangle);
+        gap = gap || !grid.touched(e.a + f * (e.b - e.a), e.triangle);
       }
-      if (!open) continue;
       const double l = glm::length(e.b - e.a);
+      all_length += l;
+      if (!gap) continue;
+      open.push_back(&e);
+      open_length += l;
+    }
+    const bool stitched = open_length < 0.5 * all_length;
+    if (area[s] < envelope_share * largest && !stitched) continue;
+    ++envelopes;
+    for (const Shells::Edge* e : open) {
+      const double l = glm::length(e->b - e->a);
       ++edges;
       length += l;
+      surfaces.push_back(rooms.tris[e->triangle].surface);
       if (l > longest) {
         longest = l;
-        example = &e;
+        example = e;
       }
     }
-    if (edges == 0) continue;
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "%zu edge(s), %.2f m in all, that no other surface touches",
-                  edges, length);
-    report.add(ModelProblem::Severity::Warning,
-               "a gap to the outside: the room surfaces " + surfaceNames(scene, rooms, s) +
-                   " leave " + buf + ", e.g. from " + at(example->a) + " to " + at(example->b) +
-                   "; daylight would enter there other than through a window (close the room, or "
-                   "model the gap as an opening)");
   }
+  if (edges == 0) return envelopes;
+  std::sort(surfaces.begin(), surfaces.end());
+  surfaces.erase(std::unique(surfaces.begin(), surfaces.end()), surfaces.end());
+  std::string names;
+  for (size_t i = 0; i < surfaces.size() && i < 3; ++i) names += (i ? ", " : "") + scene.surfaces[surfaces[i]].name;
+  if (surfaces.size() > 3) names += " and " + std::to_string(surfaces.size() - 3) + " more";
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%zu edge(s), %.2f m in all,", edges, length);
+  report.add(ModelProblem::Severity::Warning,
+             std::string("a gap to the outside: ") + buf + " of the room surfaces " + names +
+                 " touch no other surface, e.g. from " + at(example->a) + " to " + at(example->b) +
+                 "; daylight would enter there other than through a window (close the room, or "
+                 "model the gap as an opening)");
   return envelopes;
 }
 
@@ -423,7 +442,7 @@ size_t reportGaps(const Scene& scene, const Shells& rooms, ModelReport& report) 
 // whose fronts face out. Exterior shells (a neighbouring block, the building's skin) face out.
 void orientShells(Scene& scene, ModelReport& report, bool fix) {
   using S = ModelProblem::Severity;
-  Shells rooms = findShells(scene, roomRole);
+  Shells rooms = findShells(scene, roomRole, fix);
   size_t made_consistent = 0;
   for (const auto& [shell, n] : rooms.flipped_within) made_consistent += n;
   std::vector<size_t> closed;
@@ -443,7 +462,7 @@ void orientShells(Scene& scene, ModelReport& report, bool fix) {
         break;
       }
     }
-    enclosed = enclosed || amongFronts(scene, rooms, rooms.shell_of, s, probe);
+    enclosed = enclosed || amongFronts(scene, rooms, probe);
     const double v = signedVolume(scene, rooms, s);
     const bool faces_out = v > 0;
     if (enclosed) {
@@ -465,9 +484,7 @@ void orientShells(Scene& scene, ModelReport& report, bool fix) {
   for (size_t s = 0; s < rooms.members.size(); ++s) {
     if (!rooms.closed[s]) ++report.open_groups;
   }
-  const size_t envelopes = reportGaps(scene, rooms, report);
-  report.rooms += envelopes;
-  report.open_groups -= envelopes;
+  report.envelope_groups = reportGaps(scene, rooms, report);
   if (made_consistent > 0) {
     std::vector<uint32_t> surfaces;
     for (uint32_t t : rooms.turned) surfaces.push_back(rooms.tris[t].surface);
@@ -480,7 +497,7 @@ void orientShells(Scene& scene, ModelReport& report, bool fix) {
                                " faced the other way from their neighbours in the same surface; "
                                "turned to agree with them");
   }
-  Shells outside = findShells(scene, exteriorRole);
+  Shells outside = findShells(scene, exteriorRole, fix);
   for (size_t s = 0; s < outside.members.size(); ++s) {
     if (!outside.closed[s] || signedVolume(scene, outside, s) >= 0) continue;
     glm::dvec3 l, h;
@@ -548,15 +565,13 @@ std::vector<std::string> formatReport(const ModelReport& r) {
   std::vector<std::string> lines;
   char buf[256];
   std::snprintf(buf, sizeof buf,
-                "model: %zu room(s) and %zu other group(s) of room surfaces; %zu interior, %zu "
-                "exterior surface(s), %zu window(s), %zu opening(s), %zu luminous",
-                r.rooms, r.open_groups, r.interior_surfaces, r.exterior_surfaces, r.windows,
+                "model: %zu closed room(s), %zu open group(s) of room surfaces (%zu of them walls, "
+                "floors or ceilings checked for gaps); %zu interior, %zu exterior surface(s), %zu "
+                "window(s), %zu opening(s), %zu luminous",
+                r.rooms, r.open_groups, r.envelope_groups, r.interior_surfaces, r.exterior_surfaces, r.windows,
                 r.openings, r.luminous_surfaces);
   lines.push_back(buf);
-  std::snprintf(buf, sizeof buf, "bounds: (%.2f, %.2f, %.2f) to (%.2f, %.2f, %.2f) m",
-                r.bounds_low.x, r.bounds_low.y, r.bounds_low.z, r.bounds_high.x, r.bounds_high.y,
-                r.bounds_high.z);
-  lines.push_back(buf);
+  lines.push_back("bounds: " + at(r.bounds_low) + " to " + at(r.bounds_high) + " m");
   for (const ModelProblem& p : r.problems) {
     const char* tag = p.severity == ModelProblem::Severity::Error     ? "error: "
                       : p.severity == ModelProblem::Severity::Warning ? "warning: "

@@ -22,8 +22,9 @@ struct ModelReport {
   // What the model is.
   size_t interior_surfaces = 0, exterior_surfaces = 0, windows = 0, openings = 0;
   size_t luminous_surfaces = 0;
-  size_t rooms = 0;  // closed groups of interior surfaces (shells), and open ones counted apart
-  size_t open_groups = 0;
+  size_t rooms = 0;        // closed shells of room surfaces that nothing encloses
+  size_t open_groups = 0;  // other groups: open ones, and closed objects inside rooms
+  size_t envelope_groups = 0;  // of the open groups, those checked for gaps (walls, floors...)
   glm::dvec3 bounds_low{0}, bounds_high{0};
   // The rooms' own bounds (interior surfaces, windows and openings), without the exterior: a
   // ground plane or a neighbouring block does not make a sensor 30 m away part of the rooms.
