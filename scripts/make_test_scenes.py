@@ -37,10 +37,9 @@ def exterior_only():
     g.write(os.path.join(OUT, "exterior-only.gltf"))
 
 
-def window_box():
-    """3 x 2.5 x 4 m grey room with a 1.5 x 1.2 m glazed window in its south wall (z = 4)."""
+def window_box_room(g):
+    """The room of window-box.gltf into g; returns its grey material."""
     from gltf_writer import wall_with_holes
-    g = Gltf()
     grey = g.material("grey", (0.5, 0.5, 0.5))
     glass = g.material("glass", (1, 1, 1), transmission=0.8, ior=1.52)
     W, H, D = 3.0, 2.5, 4.0
@@ -51,6 +50,13 @@ def window_box():
     g.mesh("wall north", rect((0, 0, 0), (W, 0, 0), (0, H, 0)), grey)
     g.mesh("wall south", wall_with_holes((0, 0, D), H, W, (0, 1, 0), (1, 0, 0), [(0.9, 0.75, 2.1, 2.25)]), grey)
     g.mesh("window", rect((0.75, 0.9, D), (0, 1.2, 0), (1.5, 0, 0)), glass)
+    return grey
+
+
+def window_box():
+    """3 x 2.5 x 4 m grey room with a 1.5 x 1.2 m glazed window in its south wall (z = 4)."""
+    g = Gltf()
+    window_box_room(g)
     g.write(os.path.join(OUT, "window-box.gltf"))
 
 
@@ -59,18 +65,8 @@ def cabinet_room():
     x and z 0.1..1.1 m, 1 m high: at --grid 0.8:0.5 the four grid points x, z in {0.25, 0.75}
     lie inside it and are flagged. It has no bottom, as furniture on a floor is often modelled
     (the floor closes it)."""
-    from gltf_writer import wall_with_holes
     g = Gltf()
-    grey = g.material("grey", (0.5, 0.5, 0.5))
-    glass = g.material("glass", (1, 1, 1), transmission=0.8, ior=1.52)
-    W, H, D = 3.0, 2.5, 4.0
-    g.mesh("floor", rect((0, 0, 0), (0, 0, D), (W, 0, 0)), grey)
-    g.mesh("ceiling", rect((0, H, 0), (W, 0, 0), (0, 0, D)), grey)
-    g.mesh("wall west", rect((0, 0, 0), (0, H, 0), (0, 0, D)), grey)
-    g.mesh("wall east", rect((W, 0, 0), (0, 0, D), (0, H, 0)), grey)
-    g.mesh("wall north", rect((0, 0, 0), (W, 0, 0), (0, H, 0)), grey)
-    g.mesh("wall south", wall_with_holes((0, 0, D), H, W, (0, 1, 0), (1, 0, 0), [(0.9, 0.75, 2.1, 2.25)]), grey)
-    g.mesh("window", rect((0.75, 0.9, D), (0, 1.2, 0), (1.5, 0, 0)), glass)
+    grey = window_box_room(g)
     c0, c1, ch = 0.1, 1.1, 1.0
     cabinet = (rect((c0, ch, c0), (0, 0, c1 - c0), (c1 - c0, 0, 0)) +   # top, faces +y
                rect((c0, 0, c0), (0, 0, c1 - c0), (0, ch, 0)) +         # x-, faces -x

@@ -38,6 +38,20 @@ void turnRound(Scene& scene, size_t first, size_t last) {
   }
 }
 
+// Whether the two scenes' triangles are the same, corner for corner.
+bool sameTriangles(const Scene& a, const Scene& b) {
+  if (a.surfaces.size() != b.surfaces.size()) return false;
+  for (size_t i = 0; i < a.surfaces.size(); ++i) {
+    if (a.surfaces[i].triangles.size() != b.surfaces[i].triangles.size()) return false;
+    for (size_t t = 0; t < a.surfaces[i].triangles.size(); ++t) {
+      for (int k = 0; k < 3; ++k) {
+        if (a.surfaces[i].triangles[t].p[k] != b.surfaces[i].triangles[t].p[k]) return false;
+      }
+    }
+  }
+  return true;
+}
+
 // An outward-facing box (an object: a desk, a cabinet) named `name`.
 void boxOutside(test::SceneBuilder& sb, const glm::dvec3& lo, const glm::dvec3& hi, int m,
                 const std::string& name, Role role = Role::Interior) {
@@ -95,13 +109,7 @@ TEST_CASE("model check: a desk in a room that is no closed shell keeps facing ou
   const ModelReport r = checkModel(scene);
   for (const auto& p : r.problems) CHECK_MESSAGE(false, p.message);
   CHECK(upOf(scene, "desk", 1) == doctest::Approx(1).scale(0));  // its top still faces up
-  for (size_t i = 0; i < scene.surfaces.size(); ++i) {
-    for (size_t t = 0; t < scene.surfaces[i].triangles.size(); ++t) {
-      for (int k = 0; k < 3; ++k) {
-        CHECK(scene.surfaces[i].triangles[t].p[k] == before.surfaces[i].triangles[t].p[k]);
-      }
-    }
-  }
+  CHECK(sameTriangles(scene, before));
 }
 
 TEST_CASE("model check: an object facing in, in a closed room, is turned out") {
@@ -143,13 +151,7 @@ TEST_CASE("model check: without fixing, the same problems are reported and nothi
   const ModelReport r = checkModel(scene, keep);
   CHECK(problemsWith(r, "2 triangle(s) of floor faced the other way from their neighbours") == 1);
   CHECK(problemsWith(r, "a closed room") == 1);
-  for (size_t i = 0; i < scene.surfaces.size(); ++i) {
-    for (size_t t = 0; t < scene.surfaces[i].triangles.size(); ++t) {
-      for (int k = 0; k < 3; ++k) {
-        CHECK(scene.surfaces[i].triangles[t].p[k] == before.surfaces[i].triangles[t].p[k]);
-      }
-    }
-  }
+  CHECK(sameTriangles(scene, before));
 }
 
 TEST_CASE("model check: a model in millimetres is warned about, and --units mm makes it metres") {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <unordered_map>
 
 namespace dayflux {
@@ -191,24 +192,31 @@ void boundsOf(const Scene& scene, const Shells& sh, size_t shell, glm::dvec3& lo
   }
 }
 
+// The distance along the ray p + t d (t > 0) at which it crosses triangle t of the shells, or
+// nothing (Moller-Trumbore).
+std::optional<double> crossing(const Scene& scene, const Shells& sh, uint32_t t, const glm::dvec3& p,
+                               const glm::dvec3& d) {
+  const glm::dvec3 &a = cornerOf(scene, sh.tris[t], 0), &b = cornerOf(scene, sh.tris[t], 1),
+                   &c = cornerOf(scene, sh.tris[t], 2);
+  const glm::dvec3 e1 = b - a, e2 = c - a, q = glm::cross(d, e2);
+  const double det = glm::dot(e1, q);
+  if (std::abs(det) < 1e-15) return std::nullopt;
+  const glm::dvec3 s = p - a;
+  const double u = glm::dot(s, q) / det;
+  if (u < 0 || u > 1) return std::nullopt;
+  const glm::dvec3 r = glm::cross(s, e1);
+  const double v = glm::dot(d, r) / det;
+  if (v < 0 || u + v > 1) return std::nullopt;
+  const double dist = glm::dot(e2, r) / det;
+  if (dist <= 0) return std::nullopt;
+  return dist;
+}
+
 // Whether p lies inside the closed shell: the parity of a ray's crossings.
 bool inside(const Scene& scene, const Shells& sh, size_t shell, const glm::dvec3& p) {
   const glm::dvec3 d = glm::normalize(glm::dvec3(0.5773, 0.5792, 0.5754));
   int crossings = 0;
-  for (uint32_t t : sh.members[shell]) {
-    const glm::dvec3 &a = cornerOf(scene, sh.tris[t], 0), &b = cornerOf(scene, sh.tris[t], 1),
-                     &c = cornerOf(scene, sh.tris[t], 2);
-    const glm::dvec3 e1 = b - a, e2 = c - a, q = glm::cross(d, e2);
-    const double det = glm::dot(e1, q);
-    if (std::abs(det) < 1e-15) continue;
-    const glm::dvec3 s = p - a;
-    const double u = glm::dot(s, q) / det;
-    if (u < 0 || u > 1) continue;
-    const glm::dvec3 r = glm::cross(s, e1);
-    const double v = glm::dot(d, r) / det;
-    if (v < 0 || u + v > 1) continue;
-    if (glm::dot(e2, r) / det > 0) ++crossings;
-  }
+  for (uint32_t t : sh.members[shell]) crossings += crossing(scene, sh, t, p, d).has_value();
   return crossings % 2 == 1;
 }
 
@@ -246,22 +254,13 @@ RayHit nearestOpenHit(const Scene& scene, const Shells& sh, const glm::dvec3& p,
   double best = 1e300;
   for (uint32_t t = 0; t < sh.tris.size(); ++t) {
     if (sh.closed[size_t(sh.shell_of[t])]) continue;
-    const glm::dvec3 &a = cornerOf(scene, sh.tris[t], 0), &b = cornerOf(scene, sh.tris[t], 1),
-                     &c = cornerOf(scene, sh.tris[t], 2);
-    const glm::dvec3 e1 = b - a, e2 = c - a, q = glm::cross(d, e2);
-    const double det = glm::dot(e1, q);
-    if (std::abs(det) < 1e-15) continue;
-    const glm::dvec3 s = p - a;
-    const double u = glm::dot(s, q) / det;
-    if (u < 0 || u > 1) continue;
-    const glm::dvec3 r = glm::cross(s, e1);
-    const double v = glm::dot(d, r) / det;
-    if (v < 0 || u + v > 1) continue;
-    const double dist = glm::dot(e2, r) / det;
-    if (dist <= 0 || dist >= best) continue;
-    best = dist;
+    const auto dist = crossing(scene, sh, t, p, d);
+    if (!dist || *dist >= best) continue;
+    best = *dist;
     hit.triangle = int(t);
-    hit.front = glm::dot(glm::cross(e1, e2), d) < 0;
+    const glm::dvec3 front = glm::cross(cornerOf(scene, sh.tris[t], 1) - cornerOf(scene, sh.tris[t], 0),
+                                        cornerOf(scene, sh.tris[t], 2) - cornerOf(scene, sh.tris[t], 0));
+    hit.front = glm::dot(front, d) < 0;
   }
   return hit;
 }
