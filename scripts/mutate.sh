@@ -36,7 +36,9 @@ wanted() {
 mkdir -p "$work"
 tree=$work/tree
 build=$work/build
-rm -rf "$tree"
+# A fresh build folder too: the copy keeps the sources' times, which can be older than objects
+# an earlier run left, so make would link stale objects.
+rm -rf "$tree" "$build"
 mkdir -p "$tree"
 git ls-files -co --exclude-standard | tar -cf - -T - | tar -xf - -C "$tree"
 cmake -S "$tree" -B "$build" -DCMAKE_BUILD_TYPE=Release > "$work/configure.log"
