@@ -23,7 +23,7 @@ if(DAYFLUX_GL_TESTS)
   target_compile_definitions(dayflux_gl_tests PRIVATE DAYFLUX_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                              DAYFLUX_EXAMPLES="${CMAKE_SOURCE_DIR}/examples")
   foreach(backend ${DAYFLUX_GL_BACKENDS})
-    doctest_discover_tests(dayflux_gl_tests TEST_PREFIX "${backend}: " EXTRA_ARGS "--gl=${backend}"
+    doctest_discover_tests(dayflux_gl_tests TEST_PREFIX "${backend}:" EXTRA_ARGS "--gl=${backend}"
       PROPERTIES SKIP_RETURN_CODE 77)
     # The whole binary as one process: contexts made and destroyed by one test must not break
     # the next one's.
