@@ -3,16 +3,16 @@
 //   dayflux_bench hemicubes [--elements 1000,10000,50000] [--sizes 128,256,512]
 //                           [--backends osmesa,egl] [--count N]
 //       hemicubes per second (render + readback, and the CPU histogram with the hybrid step)
-//   dayflux_bench solve [--elements ...] [--backends ...]
+//   dayflux_bench solve [--elements ...] [--backends ...] [--repeat N]
 //       progressive-refinement solve of a luminous-ceiling room to 1 % unshot
 //   dayflux_bench pipeline SCENE [--repeat N] [dayflux solve options]
 //       full solves of a scene, stage by stage: median, minimum and maximum of N runs (3)
 //   dayflux_bench annual SCENE --epw FILE [--repeat N] [dayflux annual options]
 //       a year of hours: daylight coefficients (by stage) and the hourly evaluation, N runs
 //
-// Prints a table with the element counts and the peak resident memory. The hemicube and solve
-// modes give the minimum over repeats (a kernel's speed); the pipeline and annual modes the
-// median (what a user waits for).
+// Prints a table with the element counts and the peak resident memory. Every time is a median:
+// of --count hemicubes (each from another element) in the hemicube mode, of --repeat N runs
+// (default 3) in the others.
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -34,6 +34,12 @@
 using namespace dayflux;
 
 namespace {
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n == 0 ? 0.0 : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
 
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> out;
@@ -91,7 +97,8 @@ struct Args {
   std::vector<size_t> elements{1000, 10000, 50000};
   std::vector<int> sizes{128, 256, 512};
   std::vector<std::string> backends{"osmesa", "egl"};
-  int count = 40;
+  int count = 40;   // hemicubes per configuration, each from another element
+  int repeat = 3;   // solves per configuration
 };
 
 Args parse(int argc, char** argv, int first) {
@@ -107,7 +114,9 @@ Args parse(int argc, char** argv, int first) {
     } else if (k == "--backends") {
       a.backends = split(v);
     } else if (k == "--count") {
-      a.count = std::stoi(v);
+      a.count = std::max(1, std::stoi(v));
+    } else if (k == "--repeat") {
+      a.repeat = std::max(1, std::stoi(v));
     } else {
       throw InputError("option " + k, "", "unknown bench option");
     }
@@ -141,21 +150,21 @@ int benchHemicubes(const Args& a) {
         HemicubeLayout layout(n);
         HemicubeIntegrator integrator(layout, items, HybridOptions{});
         std::vector<uint32_t> ids;
-        double render = 1e300, integrate = 1e300;
+        std::vector<double> render, integrate;
         for (int k = 0; k < a.count; ++k) {
           const Element& e = mesh.elements[(size_t(k) * 7919) % mesh.elements.size()];
           const Frame f = Frame::fromNormal(e.normal);
           const glm::dvec3 eye = e.centroid + items.eyeOffset() * f.n;
           Stopwatch t;
           items.renderHemicube(layout, eye, f, DrawSet{}, ids);
-          render = std::min(render, t.seconds());
+          render.push_back(t.seconds());
           t.restart();
           integrator.integrate(ids, eye, f, kAllRoles, nullptr);
-          integrate = std::min(integrate, t.seconds());
+          integrate.push_back(t.seconds());
         }
         std::printf("%-8s %-22.22s %9zu %6d %12.2f %12.2f %12.1f\n", b.c_str(),
-                    ctx->info().renderer.c_str(), mesh.elements.size(), n, 1e3 * render,
-                    1e3 * integrate, 1.0 / (render + integrate));
+                    ctx->info().renderer.c_str(), mesh.elements.size(), n, 1e3 * median(render),
+                    1e3 * median(integrate), 1.0 / (median(render) + median(integrate)));
         std::fflush(stdout);
       }
     }
@@ -178,11 +187,18 @@ int benchSolve(const Args& a) {
       for (int n : a.sizes) {
         SolverOptions so;
         so.hemicube = n;
-        RadiositySolver solver(items, kAllRoles, DrawSet{}, so);
-        solver.addEmission();
-        const SolverStats s = solver.solve();
+        std::vector<double> seconds;
+        size_t shots = 0;
+        for (int k = 0; k < a.repeat; ++k) {
+          RadiositySolver solver(items, kAllRoles, DrawSet{}, so);
+          solver.addEmission();
+          const SolverStats s = solver.solve();
+          seconds.push_back(s.seconds);
+          shots = s.shots;
+        }
+        const double t = median(seconds);
         std::printf("%-8s %9zu %8zu %6d %8zu %10.2f %10.1f\n", b.c_str(), mesh.elements.size(),
-                    mesh.patches.size(), n, s.shots, s.seconds, double(s.shots) / s.seconds);
+                    mesh.patches.size(), n, shots, t, double(shots) / t);
         std::fflush(stdout);
       }
     }
@@ -213,12 +229,6 @@ int takeRepeat(int& argc, char** argv) {
     break;
   }
   return repeat;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n == 0 ? 0.0 : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 // Peak resident memory of this process so far, MiB.
