@@ -22,6 +22,7 @@ using namespace dayflux;
 using dayflux::test::readFile;
 using dayflux::test::runDayflux;
 using dayflux::test::TempDir;
+using dayflux::test::writeFile;
 
 namespace {
 
@@ -228,4 +229,35 @@ TEST_CASE("cli: annual flags the cabinet's points as the solve does, out of sDA'
     for (int x = 0; x < da_map.image.width; ++x) nan_pixels += std::isnan(da_map.image.at(x, y));
   CHECK(nan_pixels == flagged.size());
   CHECK(textOf(readPngText((out.path() / "grid-da.png").string()), "dayflux:count") == std::to_string(ok));
+}
+
+TEST_CASE("cli: --sensors points flagged for different reasons are counted apart in every group") {
+  TempDir out("flagged-points");
+  const auto pts = (out.path() / "in.pts").string();
+  // One in the room, one in the cabinet, one 100 m above the room.
+  writeFile(pts, "2.5 0.8 3.0 0 1 0\n0.6 0.5 0.6 0 1 0\n1.5 100 2 0 1 0\n");
+  const auto r = runDayflux({"solve", kCabinetRoom, "--sky", "cie-overcast", "--sensors", pts,
+                             "--grid", "0.8:0.5", "--element-size", "0.25", "--out",
+                             (out.path() / "o").string(), "--quiet", "--no-images"});
+  CAPTURE(r.err);
+  REQUIRE(r.status == 0);
+  CHECK(r.err.find("1 sensor(s) far from the model") != std::string::npos);
+  const Table csv = readCsv(out.path() / "o" / "sensors.csv");
+  REQUIRE(csv.rows.size() == 3 + kGridPoints);
+  CHECK(csv.rows[0][8] == "ok");
+  CHECK(csv.rows[1][8] == "inside geometry");
+  CHECK(csv.rows[2][8] == "far from the model");
+  const auto summary = nlohmann::json::parse(readFile(out.path() / "o" / "summary.json"));
+  const auto& sensors = summary["sensors"];
+  CHECK(sensors["flagged"]["count"] == 6);
+  CHECK(sensors["flagged"]["by_reason"]["inside geometry"] == 5);
+  CHECK(sensors["flagged"]["by_reason"]["far from the model"] == 1);
+  CHECK(sensors["flagged"]["by_reason"]["outside the rooms"] == 0);
+  CHECK(sensors["points"]["count"] == 1);
+  CHECK(sensors["points"]["flagged"] == 2);
+  CHECK(sensors["grid"]["flagged"] == 4);
+  CHECK(sensors["all"]["count"] == 1 + kGridPoints - 4);
+  const double lux = std::stod(csv.rows[0][6]);
+  CHECK(double(sensors["points"]["min_lux"]) == doctest::Approx(lux).epsilon(1e-6));
+  CHECK(double(sensors["points"]["max_lux"]) == doctest::Approx(lux).epsilon(1e-6));
 }
