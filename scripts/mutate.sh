@@ -36,11 +36,27 @@ wanted() {
 mkdir -p "$work"
 tree=$work/tree
 build=$work/build
-# A fresh build folder too: the copy keeps the sources' times, which can be older than objects
-# an earlier run left, so make would link stale objects.
-rm -rf "$tree" "$build"
+# The tree is brought up to date file by file: a file whose content changed is written anew (so
+# make sees it newer than the objects an earlier run left), the others keep their times, and
+# the build folder is reused.
 mkdir -p "$tree"
-git ls-files -co --exclude-standard | tar -cf - -T - | tar -xf - -C "$tree"
+git ls-files -co --exclude-standard | python3 -c '
+import os, shutil, sys
+tree = sys.argv[1]
+names = [n for n in sys.stdin.read().splitlines() if os.path.isfile(n)]
+wanted = set(names)
+for root, dirs, files in os.walk(tree):
+    for f in files:
+        rel = os.path.relpath(os.path.join(root, f), tree)
+        if rel not in wanted:
+            os.remove(os.path.join(root, f))
+for name in names:
+    dest = os.path.join(tree, name)
+    if os.path.isfile(dest) and open(dest, "rb").read() == open(name, "rb").read():
+        continue
+    os.makedirs(os.path.dirname(dest) or ".", exist_ok=True)
+    shutil.copyfile(name, dest)
+' "$tree"
 cmake -S "$tree" -B "$build" -DCMAKE_BUILD_TYPE=Release > "$work/configure.log"
 
 results=()
@@ -76,7 +92,8 @@ EOF
     escaped=$((escaped + 1))
     results+=("| $name | **not caught** | |")
   else
-    first=$(printf '%s\n' "$failed" | grep -v 'in one process' | head -4 | sed 's/|/\\|/g' | paste -sd ';' | sed 's/;/; /g')
+    # (head closes the pipe early: with pipefail that is not a failure of the script)
+    first=$(printf '%s\n' "$failed" | grep -v 'in one process' | head -4 | sed 's/|/\\|/g' | paste -sd ';' | sed 's/;/; /g' || true)
     results+=("| $name | $count | $first |")
   fi
 done
