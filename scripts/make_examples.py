@@ -83,7 +83,8 @@ def office(path):
                rect((W, y0, z0), (T, 0, 0), (0, y1 - y0, 0)) +       # jamb z0, faces +z
                rect((W, y0, z1), (0, y1 - y0, 0), (T, 0, 0)), reveal)  # jamb z1, faces -z
 
-    # Furniture: two rows of desks with low partitions, cabinets along the north wall.
+    # Furniture: two rows of desks with low partitions, low cabinets (under the 0.85 m work plane)
+    # along the north wall.
     for row, z0 in enumerate((2.2, 5.2)):
         for k in range(4):
             x0 = 1.2 + k * 2.6
@@ -92,7 +93,7 @@ def office(path):
                    box_outside((x0 + 0.05, 0, z0 + 0.05), (x0 + 0.1, 0.72, z0 + 0.75)) +
                    box_outside((x0 + 1.7, 0, z0 + 0.05), (x0 + 1.75, 0.72, z0 + 0.75)), desk)
         g.mesh("partition %d" % (row + 1), box_outside((1.2, 0, z0 + 0.8), (11.0, 1.2, z0 + 0.84)), screen)
-    g.mesh("cabinets", box_outside((0.5, 0, 0.0), (5.0, 1.1, 0.5)), cabinet)
+    g.mesh("cabinets", box_outside((0.5, 0, 0.0), (5.0, 0.8, 0.5)), cabinet)
 
     # The building from outside: outer faces of the walls with the window holes, and the roof.
     Wo, Do, Ho = W + T, D + T, H + 0.3

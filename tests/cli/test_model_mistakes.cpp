@@ -248,7 +248,8 @@ TEST_CASE("cli: dayflux check finds no problem in any bundled example") {
   size_t scenes = 0;
   for (const auto& entry : std::filesystem::directory_iterator(DAYFLUX_EXAMPLES)) {
     if (entry.path().extension() != ".gltf" && entry.path().extension() != ".glb") continue;
-    const auto r = runDayflux({"check", entry.path().string(), "--grid", "0.85:1", "--strict", "--quiet"});
+    // The README's work plane: 0.85 m, every 0.5 m.
+    const auto r = runDayflux({"check", entry.path().string(), "--grid", "0.85:0.5", "--strict", "--quiet"});
     CAPTURE(entry.path().string());
     CAPTURE(r.out);
     CAPTURE(r.err);
