@@ -9,8 +9,9 @@ packages=(
   libopenexr-dev doctest-dev libcli11-dev
   xvfb xauth
 )
-# --dev: what CI adds to check the code (scripts/fuzz.sh needs clang with libFuzzer).
-if [ "${1:-}" = "--dev" ]; then packages+=(clang libclang-rt-14-dev); fi
+# --dev: what CI adds to check the code (scripts/fuzz.sh needs clang with libFuzzer,
+# scripts/validation_report.py python3).
+if [ "${1:-}" = "--dev" ]; then packages+=(clang libclang-rt-14-dev python3); fi
 if [ "$(id -u)" -ne 0 ]; then sudo=sudo; else sudo=; fi
 $sudo apt-get update -qq
 DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${packages[@]}"
