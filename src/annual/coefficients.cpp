@@ -184,8 +184,8 @@ Coefficients computeCoefficients(const Scene& scene_in, const std::vector<Sensor
     out.timings.push_back({name, clock.seconds()});
     clock.restart();
   };
-  Scene scene = scene_in;
-  orientTransitions(scene);
+  // The scene as the model check left it (windows already facing their rooms).
+  const Scene& scene = scene_in;
   const SolveRequest& solve = request.solve;
   progress.begin("meshing");
   const Mesh mesh = buildMesh(scene, solve.mesh);

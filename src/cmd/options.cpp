@@ -179,7 +179,7 @@ const std::vector<OptionSpec>& optionTable() {
         {"--grid", "H:S", kGroupSensors, "work-plane grid S metres apart at height H metres above each floor", kAll,
          [](Parsed& p, auto& o, auto& v) { req(p).grid = parseGridSpec(v, o); }},
         {"--sensors-up", "y|z", kGroupSensors,
-         "the sensor file's up axis (default y; Honeybee and Radiance write z)", kAll,
+         "the sensor file's up axis (default: the model's, --up; Honeybee and Radiance write z)", kAll,
          [](Parsed& p, auto& o, auto& v) { req(p).sensors_up_axis = parseAxis(v, o); }},
 
         // accuracy and speed

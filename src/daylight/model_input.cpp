@@ -53,16 +53,6 @@ void toSceneFrame(Scene& scene, double units, char up) {
 ModelReport checkForRun(Scene& scene, const SolveRequest& request, std::vector<std::string>& warnings) {
   ModelReport report = checkModel(scene);
   for (const ModelProblem& p : report.problems) {
-    if (p.severity == ModelProblem::Severity::Error) {
-      throw InputError(scene.file, "",
-                       p.message + (report.hasErrors() && report.count(ModelProblem::Severity::Error) > 1
-                                        ? " (and " + std::to_string(report.count(ModelProblem::Severity::Error) - 1) +
-                                              " more: dayflux check lists them)"
-                                        : ""));
-    }
-  }
-  for (const ModelProblem& p : report.problems) {
-    if (p.severity != ModelProblem::Severity::Warning) continue;
     if (request.strict) throw InputError(scene.file, "", p.message + " (an error with --strict)");
     warnings.push_back(p.message);
   }

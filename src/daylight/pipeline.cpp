@@ -66,8 +66,6 @@ SolveResult solveScene(Scene scene_in, const SolveRequest& request, Progress& pr
   const auto pts = readSensorsFor(request, result.model);
   result.sensors.insert(result.sensors.end(), pts.begin(), pts.end());
   result.pts_count = result.sensors.size();
-  const std::vector<std::string> turned = orientTransitions(result.scene);
-  result.warnings.insert(result.warnings.end(), turned.begin(), turned.end());
   const Scene& scene = result.scene;
   const bool daylit = result.daylight.sky != nullptr;
   const bool transitions = hasRole(scene, Role::Window) || hasRole(scene, Role::Opening);
@@ -200,11 +198,10 @@ SolveResult solveScene(Scene scene_in, const SolveRequest& request, Progress& pr
 }
 
 int CheckResult::exitStatus(bool strict) const {
-  if (model.hasErrors()) return 2;
   if (!strict) return 0;
   const bool flagged = std::any_of(status.begin(), status.end(),
                                    [](SensorStatus s) { return s != SensorStatus::Ok; });
-  return model.count(ModelProblem::Severity::Warning) > 0 || flagged ? 2 : 0;
+  return !model.problems.empty() || flagged ? 2 : 0;
 }
 
 CheckResult runCheck(const SolveRequest& request, Progress& progress) {
@@ -215,11 +212,9 @@ CheckResult runCheck(const SolveRequest& request, Progress& progress) {
   Scene scene = loadGltf(request.scene_path);
   toSceneFrame(scene, request.units_to_metres, request.up_axis);
   progress.end(std::to_string(scene.triangleCount()) + " triangles");
-  // Every problem is listed here, errors included, rather than stopping at the first.
+  // Every problem is listed here rather than stopping at the first, as --strict would.
   out.model = checkModel(scene);
-  for (const std::string& w : orientTransitions(scene)) out.model.add(ModelProblem::Severity::Warning, w);
   out.lines = formatReport(out.model);
-  if (out.model.hasErrors()) return out;
   out.sensors = readSensorsFor(request, out.model);
   if (request.grid && scene.triangleCount(Role::Interior) > 0) {
     const Grid grid = makeGrid(scene, *request.grid);

@@ -84,7 +84,8 @@ struct CheckResult {
   std::vector<SensorStatus> status;  // per sensor
   // The report for a terminal: what the model is, every problem, the sensors' counts.
   std::vector<std::string> lines;
-  // Exit status for the command: 2 if the model has errors (or warnings with --strict).
+  // Exit status for the command: 2 with --strict where anything was found, else 0 (what cannot
+  // be right was refused, exit 2, before there was a report).
   int exitStatus(bool strict) const;
 };
 CheckResult runCheck(const SolveRequest& request, Progress& progress);

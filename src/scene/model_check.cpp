@@ -1,5 +1,7 @@
 #include "scene/model_check.h"
 
+#include "scene/transition_check.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -9,15 +11,8 @@
 
 namespace dayflux {
 
-bool ModelReport::hasErrors() const { return count(ModelProblem::Severity::Error) > 0; }
-
-size_t ModelReport::count(ModelProblem::Severity s) const {
-  return size_t(std::count_if(problems.begin(), problems.end(),
-                              [&](const ModelProblem& p) { return p.severity == s; }));
-}
-
-void ModelReport::add(ModelProblem::Severity s, std::string message) {
-  problems.push_back({s, std::move(message)});
+void ModelReport::add(std::string message) {
+  problems.push_back({std::move(message)});
 }
 
 namespace {
@@ -428,7 +423,7 @@ size_t reportGaps(const Scene& scene, const Shells& rooms, ModelReport& report) 
   if (surfaces.size() > 3) names += " and " + std::to_string(surfaces.size() - 3) + " more";
   char buf[160];
   std::snprintf(buf, sizeof buf, "%zu edge(s), %.2f m in all,", edges, length);
-  report.add(ModelProblem::Severity::Warning,
+  report.add(
              std::string("a gap to the outside: ") + buf + " of the room surfaces " + names +
                  " touch no other surface, e.g. from " + at(example->a) + " to " + at(example->b) +
                  "; daylight would enter there other than through a window (close the room, or "
@@ -440,7 +435,6 @@ size_t reportGaps(const Scene& scene, const Shells& rooms, ModelReport& report) 
 // encloses is a room, whose fronts face in; one inside a room is an object (a desk, a cabinet),
 // whose fronts face out. Exterior shells (a neighbouring block, the building's skin) face out.
 void orientShells(Scene& scene, ModelReport& report, bool fix) {
-  using S = ModelProblem::Severity;
   Shells rooms = findShells(scene, roomRole, fix);
   size_t made_consistent = 0;
   for (const auto& [shell, n] : rooms.flipped_within) made_consistent += n;
@@ -472,7 +466,7 @@ void orientShells(Scene& scene, ModelReport& report, bool fix) {
     if (faces_out == enclosed || v == 0) continue;
     const size_t n = rooms.members[s].size();
     if (fix) flipShell(scene, rooms, s);
-    report.add(S::Warning,
+    report.add(
                (enclosed ? "an object inside a room (" : "a closed room (") +
                    surfaceNames(scene, rooms, s) + ", " + std::to_string(n) + " triangles, around " +
                    at(0.5 * (lo[s] + hi[s])) + ") had its faces' fronts turned " +
@@ -492,7 +486,7 @@ void orientShells(Scene& scene, ModelReport& report, bool fix) {
     std::string names;
     for (size_t i = 0; i < surfaces.size() && i < 4; ++i) names += (i ? ", " : "") + scene.surfaces[surfaces[i]].name;
     if (surfaces.size() > 4) names += " and " + std::to_string(surfaces.size() - 4) + " more";
-    report.add(S::Warning, std::to_string(made_consistent) + " triangle(s) of " + names +
+    report.add(std::to_string(made_consistent) + " triangle(s) of " + names +
                                " faced the other way from their neighbours in the same surface; "
                                "turned to agree with them");
   }
@@ -502,7 +496,7 @@ void orientShells(Scene& scene, ModelReport& report, bool fix) {
     glm::dvec3 l, h;
     boundsOf(scene, outside, s, l, h);
     if (fix) flipShell(scene, outside, s);
-    report.add(S::Warning, "a closed exterior shape (" + surfaceNames(scene, outside, s) +
+    report.add("a closed exterior shape (" + surfaceNames(scene, outside, s) +
                                ", around " + at(0.5 * (l + h)) +
                                ") had its faces' fronts turned inwards; turned round (the sun and "
                                "the sky light an exterior surface on its front)");
@@ -544,8 +538,13 @@ ModelReport checkModel(Scene& scene, const ModelCheckOptions& options) {
     report.rooms_low = report.bounds_low;
     report.rooms_high = report.bounds_high;
   }
-  for (const std::string& w : scene.warnings) report.add(ModelProblem::Severity::Warning, w);
+  for (const std::string& w : scene.warnings) report.add(w);
   orientShells(scene, report, options.fix_orientation);
+  // Windows face the room once the room faces itself; their test casts rays and turns what it
+  // finds, so it runs only where fixing is wanted.
+  if (options.fix_orientation) {
+    for (std::string& w : orientTransitions(scene)) report.add(std::move(w));
+  }
   // A model far larger or smaller than a building in metres was probably written in other units.
   const glm::dvec3 size = report.bounds_high - report.bounds_low;
   const double extent = std::max({size.x, size.y, size.z});
@@ -555,7 +554,7 @@ ModelReport checkModel(Scene& scene, const ModelCheckOptions& options) {
                   "the model is %.4g units across: implausible for metres; if it is in other units "
                   "give --units mm|cm|m|in|ft",
                   extent);
-    report.add(ModelProblem::Severity::Warning, buf);
+    report.add(buf);
   }
   return report;
 }
@@ -571,12 +570,7 @@ std::vector<std::string> formatReport(const ModelReport& r) {
                 r.openings, r.luminous_surfaces);
   lines.push_back(buf);
   lines.push_back("bounds: " + at(r.bounds_low) + " to " + at(r.bounds_high) + " m");
-  for (const ModelProblem& p : r.problems) {
-    const char* tag = p.severity == ModelProblem::Severity::Error     ? "error: "
-                      : p.severity == ModelProblem::Severity::Warning ? "warning: "
-                                                                      : "note: ";
-    lines.push_back(tag + p.message);
-  }
+  for (const ModelProblem& p : r.problems) lines.push_back("warning: " + p.message);
   if (r.problems.empty()) lines.push_back("no problems found");
   return lines;
 }

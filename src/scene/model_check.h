@@ -12,9 +12,9 @@
 
 namespace dayflux {
 
+// A warning: what the model check found, and what it did about it. (What cannot be right, a
+// value glTF forbids, is refused by the loader before the check runs.)
 struct ModelProblem {
-  enum class Severity { Note, Warning, Error };
-  Severity severity = Severity::Warning;
   std::string message;  // one line: what, where (node/material name, position), what to do
 };
 
@@ -31,17 +31,16 @@ struct ModelReport {
   glm::dvec3 rooms_low{0}, rooms_high{0};
   std::vector<ModelProblem> problems;
 
-  bool hasErrors() const;
-  size_t count(ModelProblem::Severity s) const;
-  void add(ModelProblem::Severity s, std::string message);
+  void add(std::string message);
 };
 
 struct ModelCheckOptions {
-  bool fix_orientation = true;  // turn closed shells that face outwards round
+  // Turn closed shells that face the wrong way round, and windows that face out of their room.
+  bool fix_orientation = true;
 };
 
 // Checks `scene` and fixes what is unambiguous in place (the report says what). Materials with
-// values glTF forbids are errors; metallic, glossy, textured and blended materials warnings.
+// values glTF forbids are refused by the loader before this; what is found here is a warning.
 ModelReport checkModel(Scene& scene, const ModelCheckOptions& options = {});
 
 // The report as lines for a terminal: a summary of what the model is, then every problem.
