@@ -297,6 +297,7 @@ int benchAnnual(int argc, char** argv) {
     }
     table.add("coefficients (total)", r.coefficient_seconds);
     table.add("hourly evaluation (8760 h)", r.hourly_seconds);
+    if (!r.glare.empty()) table.add("  of which glare (" + std::to_string(r.glare.size()) + " views)", r.glare_seconds);
     table.add("total", r.total_seconds);
   }
   const auto& c = r.coefficients;

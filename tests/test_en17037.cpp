@@ -420,3 +420,47 @@ TEST_CASE("en17037: sunlight levels, level names and the minimum sun altitude by
 
   CHECK(notConfirmed().size() >= 5);
 }
+
+// ---- protection from glare ----
+
+namespace {
+
+// `n` hours at DGP 0.2 with the first values replaced by `worse`.
+std::vector<float> dgpHours(std::size_t n, std::vector<float> worse) {
+  std::vector<float> v(n, 0.2f);
+  std::copy(worse.begin(), worse.end(), v.begin());
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("EN 17037 glare: a level holds when its DGP is exceeded in at most 5 % of the usage time") {
+  // 100 hours: 5 above 0.45 is 5 % (allowed); one more between 0.40 and 0.45 makes 6 % above 0.40.
+  const auto minimum = glareCriterion(dgpHours(100, {0.46f, 0.5f, 0.9f, 0.47f, 0.46f, 0.42f}));
+  CHECK(minimum.hours == 100);
+  CHECK(minimum.level == Recommendation::Minimum);
+  CHECK(minimum.percent_above[0] == doctest::Approx(5.0));
+  CHECK(minimum.percent_above[1] == doctest::Approx(6.0));
+  CHECK(minimum.percent_above[2] == doctest::Approx(6.0));
+  // A sixth hour above 0.45: none of the levels.
+  CHECK(glareCriterion(dgpHours(100, {0.46f, 0.5f, 0.9f, 0.47f, 0.46f, 0.46f})).level == Recommendation::NotMet);
+  // 40 hours: 2 above 0.35 (5 %) is high; 3 (7.5 %) only medium.
+  CHECK(glareCriterion(dgpHours(40, {0.36f, 0.39f})).level == Recommendation::High);
+  const auto medium = glareCriterion(dgpHours(40, {0.36f, 0.39f, 0.37f}));
+  CHECK(medium.level == Recommendation::Medium);
+  CHECK(medium.percent_above[2] == doctest::Approx(7.5));
+}
+
+TEST_CASE("EN 17037 glare: a DGP at a threshold does not exceed it; no hours meet nothing") {
+  // Every hour exactly at 0.45, 0.40 or 0.35 (as float, as the year keeps them): not above.
+  CHECK(glareCriterion(std::vector<float>(20, 0.35f)).level == Recommendation::High);
+  const auto at_040 = glareCriterion(std::vector<float>(20, 0.40f));
+  CHECK(at_040.level == Recommendation::Medium);
+  CHECK(at_040.percent_above[1] == 0);
+  CHECK(at_040.percent_above[2] == 100);
+  CHECK(glareCriterion(std::vector<float>(20, 0.45f)).level == Recommendation::Minimum);
+  const auto none = glareCriterion(std::vector<float>{});
+  CHECK(none.level == Recommendation::NotMet);
+  CHECK(none.hours == 0);
+  CHECK_THROWS_AS(glareCriterion(std::vector<float>{0.2f, std::nanf("")}), dayflux::InternalError);
+}

@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "io/pts.h"
+#include "io/view_outputs.h"
 #include "io/sensor_status.h"
 #include "scene/gltf_loader.h"
 #include "sky/perez.h"
@@ -199,6 +200,9 @@ AnnualResult runAnnual(const AnnualRequest& request, Progress& progress) {
   creq.solve = request.solve;
   creq.sky_subdivision = request.sky_subdivision;
   creq.sun_directions = sun_directions;
+  result.views = viewsOf(result.scene, request.extra_views, 960);
+  creq.views = result.views;
+  creq.view_size = request.glare.fisheye_size;
   result.sets = computeCoefficientSets(result.scene, result.sensors, creq, progress);
   for (const auto& set : result.sets) {
     result.set_labels.push_back(setLabel(result.scene, set));
@@ -237,6 +241,7 @@ AnnualResult runAnnual(const AnnualRequest& request, Progress& progress) {
   }
   En17037Year en17037(referencePlanes(result), counted, openingsOf(result.scene), global_lux, diffuse_lux);
   if (request.hourly) result.hourly.assign(result.sensors.size() * hours.size(), 0.0f);
+  GlareYear glare(result.scene, result.sets, request.glare, hours.size());
   std::vector<std::vector<float>> totals(result.sets.size()), directs(result.sets.size());
   progress.begin("hourly illuminance", double(hours.size()));
   for (size_t h = 0; h < hours.size(); ++h) {
@@ -245,6 +250,7 @@ AnnualResult runAnnual(const AnnualRequest& request, Progress& progress) {
       daylight.addDarkHour(stamps[h]);
       exposure.addDarkHour(stamps[h]);
       lm83.addDarkHour(clock_stamps[h]);
+      glare.addDarkHour(h, stamps[h].occupied);
       // A year with fewer than 4380 daylit hours: its dark "daylight hours" reach no target.
       if (en17037.isDaylightHour(h)) en17037.addHour(h, std::vector<float>(result.sensors.size(), 0.0f));
       continue;
@@ -261,6 +267,22 @@ AnnualResult runAnnual(const AnnualRequest& request, Progress& progress) {
     exposure.addHour(stamps[h], light.direct_all_open);
     lm83.addHour(clock_stamps[h], light.choice, light.chosen, light.direct_all_open);
     en17037.addHour(h, light.all_open);
+    if (!glare.empty()) {
+      Stopwatch glare_clock;
+      HourOutside outside;
+      outside.patch_luminance = &patches;
+      outside.ground_luminance = request.ground_reflectance * global_lux[h] / kPiValue;
+      outside.direct_normal = hour.dni_lux;
+      outside.sun_index = hour.sun_index;
+      outside.sun = hour.sun;
+      if (hour.sun_index >= 0 && hour.dni_lux > 0) {
+        outside.sun_bins = sunBinWeights(result.coefficients.sun_bins, hour.sun);
+      }
+      outside.sky = &model;
+      outside.sky_scale = hour.integral > 0 ? hour.dhi_lux / hour.integral : 0.0;
+      glare.addHour(h, stamps[h].occupied, outside, light.choice.closed);
+      result.glare_seconds += glare_clock.seconds();
+    }
     if (request.hourly) {
       for (size_t s = 0; s < light.all_open.size(); ++s) result.hourly[s * hours.size() + h] = light.all_open[s];
     }
@@ -268,6 +290,7 @@ AnnualResult runAnnual(const AnnualRequest& request, Progress& progress) {
   }
   progress.end();
   result.hourly_seconds = hourly_clock.seconds();
+  result.glare = glare.result();
   result.daylight = daylight.points();
   for (size_t s = 0; s < result.sensors.size(); ++s) result.ase_hours.push_back(exposure.hoursAbove(s));
   result.ase_fails = exposure.failing();

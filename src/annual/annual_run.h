@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "annual/annual_glare.h"
 #include "annual/clock_time.h"
 #include "annual/coefficients.h"
 #include "annual/epw.h"
@@ -36,6 +37,9 @@ struct AnnualRequest {
   // minimum sun altitude (--sunlight-altitude; unset: the stand-in for the site's latitude).
   int sunlight_month = 3, sunlight_day = 21;
   std::optional<double> sunlight_min_altitude;
+  // Glare: the model's cameras (glTF, Honeybee views) and these (--view), each occupied hour.
+  std::vector<ViewCamera> extra_views;
+  AnnualGlareOptions glare;
 };
 
 struct AnnualResult {
@@ -60,12 +64,15 @@ struct AnnualResult {
   int64_t occupied_hours = 0, daylit_hours = 0, occupied_dark_hours = 0;
   size_t skipped_hours = 0;              // daylit by the sun but without usable irradiance
   double coefficient_seconds = 0, hourly_seconds = 0, total_seconds = 0;
+  double glare_seconds = 0;              // of hourly_seconds: the views' fisheyes and DGP
   Lm83Result lm83;
   int dst_year = 0;                      // the reference year used
   En17037Result en17037;
   SunlightExposure sunlight;
   std::vector<double> daylight_factor;   // per sensor, %, CIE overcast sky, shades open
   std::vector<float> hourly;             // sensors x records when requested (shades open)
+  std::vector<ViewCamera> views;         // the views glare was judged for
+  std::vector<ViewGlareYear> glare;      // per view
   std::vector<std::string> warnings;
 };
 

@@ -504,6 +504,20 @@ Coefficients computeCoefficients(const Scene& scene_in, const std::vector<Sensor
   progress.end(std::to_string(n_in) + " patches");
   record("interior interreflection");
 
+  // ---- views: their fisheyes' coefficients ----
+  if (!request.views.empty()) {
+    progress.begin("views", double(request.views.size()));
+    const ViewSources view_sources{items, optics, orientation, {K, B}, exitance, has_exterior ? exterior.get() : nullptr,
+                                   request.sun_directions, request.outdoor_view};
+    for (const ViewCamera& v : request.views) {
+      out.views.push_back(computeViewCoefficients(view_sources, v, request.view_size));
+      out.hemicubes += 2;
+      progress.update(double(out.views.size()));
+    }
+    progress.end(std::to_string(out.views.size()) + " views");
+    record("views");
+  }
+
   // ---- sensors ----
   out.sensors = sensors.size();
   const size_t H = request.sun_directions.size();

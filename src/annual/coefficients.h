@@ -13,6 +13,7 @@
 #include <memory>
 #include <vector>
 
+#include "annual/view_coefficients.h"
 #include "core/progress.h"
 #include "daylight/pipeline.h"
 #include "daylight/transition_optics.h"
@@ -45,6 +46,9 @@ struct CoefficientRequest {
   bool outdoor_view = true;
   // Where given, the exterior is taken from here once solved, and solved into it otherwise.
   std::shared_ptr<ExteriorSolution> exterior;
+  // Views whose fisheye is wanted hour by hour (glare), and its size in pixels.
+  std::vector<ViewCamera> views;
+  int view_size = 128;
 };
 
 struct Coefficients {
@@ -67,6 +71,7 @@ struct Coefficients {
   // every annual metric and shown as no data.
   std::vector<SensorStatus> status;
   std::vector<SensorSurroundings> surroundings;  // per sensor, what its hemicube showed
+  std::vector<ViewCoefficients> views;           // per CoefficientRequest::views
   std::vector<StageTime> timings;
   size_t elements = 0, window_elements = 0, hemicubes = 0, projections = 0;
   gl::ContextInfo gl;

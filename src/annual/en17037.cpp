@@ -38,6 +38,9 @@ std::vector<std::string> notConfirmed() {
       "1-minute steps; openings in different facades cumulate when the caller's visibility test "
       "unites them",
       "sunlight exposure levels 1.5 / 3 / 4 h inclusive (Table A.6 as summarised)",
+      "glare: a level holds when DGP is greater than 0.45 / 0.40 / 0.35 in at most 5 % of the "
+      "usage time (taken as the occupied hours, --occupancy), read from summaries of Annex C; the "
+      "standard's wording (DGP exceeded, or reached) was not seen",
   };
 }
 
@@ -356,6 +359,26 @@ double minimumSunAltitudeDeg(double latitude_deg) {
     return kKnown[i - 1][1] + f * (kKnown[i][1] - kKnown[i - 1][1]);
   }
   return kKnown.back()[1];
+}
+
+// ---- protection from glare ----
+
+GlareCriterion glareCriterion(std::span<const float> dgp_per_usage_hour) {
+  GlareCriterion c;
+  c.hours = dgp_per_usage_hour.size();
+  if (c.hours == 0) return c;
+  std::array<std::size_t, 3> above{};
+  for (float v : dgp_per_usage_hour) {
+    if (std::isnan(v)) throw InternalError("EN 17037 glare: a DGP is NaN");
+    // In float, as the DGP is kept: 0.40f lies above the double 0.40 and is not "exceeding" it.
+    for (std::size_t l = 0; l < kGlareDgp.size(); ++l) above[l] += v > float(kGlareDgp[l]) ? 1 : 0;
+  }
+  for (std::size_t l = 0; l < kGlareDgp.size(); ++l) {
+    c.percent_above[l] = 100.0 * double(above[l]) / double(c.hours);
+    // Compared in whole hours: at most 5 % of them, without rounding the share.
+    if (double(above[l]) * 100.0 <= kGlareTimeSharePct * double(c.hours)) c.level = Recommendation(l + 1);
+  }
+  return c;
 }
 
 }  // namespace dayflux::annual::en17037

@@ -14,8 +14,8 @@
 // order, as the standard reads; honeybee evaluates point-first (per point over the hours, then
 // over the plane), which gives other answers on some rooms, so both are offered.
 //
-// The glare criterion (DGP exceeded for at most 5 % of the usage time, thresholds 0.45 / 0.40 /
-// 0.35) and view out are not part of this module.
+// Protection from glare: DGP (from the views' fisheyes, annual/annual_glare.h) exceeded for at
+// most 5 % of the usage time, thresholds 0.45 / 0.40 / 0.35. View out is not part of this module.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -216,5 +216,23 @@ Recommendation sunlightLevel(double hours);
 // standard's Table D.1 that were found (for 21 March and the 1.5 h level). A stand-in until the
 // table is confirmed: the caller should let the user give the value instead.
 double minimumSunAltitudeDeg(double latitude_deg);
+
+// ---- protection from glare ----
+
+// A level's DGP that must not be exceeded for more than kGlareTimeSharePct of the usage time:
+// minimum, medium, high (kLevels' order).
+inline constexpr std::array<double, 3> kGlareDgp{0.45, 0.40, 0.35};
+inline constexpr double kGlareTimeSharePct = 5;
+
+struct GlareCriterion {
+  Recommendation level = Recommendation::NotMet;
+  std::array<double, 3> percent_above{};  // % of the hours with DGP above each kGlareDgp
+  std::size_t hours = 0;
+};
+
+// The glare level of a view from its DGP in every hour of the usage time: a level holds when DGP
+// exceeds (is greater than) its threshold in at most 5 % of the hours. No hours: not met. Throws
+// InternalError for a NaN.
+GlareCriterion glareCriterion(std::span<const float> dgp_per_usage_hour);
 
 }  // namespace dayflux::annual::en17037

@@ -4,6 +4,7 @@
 
 #include "cmd/estimate.h"
 #include "cmd/solve_command.h"
+#include "io/annual_glare_outputs.h"
 #include "io/annual_outputs.h"
 #include "io/output_files.h"
 
@@ -17,6 +18,12 @@ int runAnnualCommand(const AnnualCommand& command) {
   out.write("annual.csv", annualCsv(result));
   if (command.request.hourly) out.write("hourly.csv", hourlyCsv(result));
   auto files = writeAnnualImages(result, command.images, out);
+  if (!result.glare.empty()) {
+    out.write("glare.csv", glareCsv(command.request, result));
+    const auto pictures = writeGlareYearImages(result, command.images, out);
+    files.insert(files.begin(), "glare.csv");
+    files.insert(files.end(), pictures.begin(), pictures.end());
+  }
   auto summary = annualSummary(command.request, result);
   files.insert(files.begin(), "annual.csv");
   summary["files"] = files;

@@ -299,8 +299,8 @@ const std::vector<OptionSpec>& optionTable() {
          "folder is refused, so no unrelated file is ever deleted", kFiles,
          [](Parsed& p, auto&, auto& v) { p.solve.out_dir = v; }},
         {"--view", "x,y,z:dx,dy,dz:fov", kGroupOutput,
-         "a camera for renderings, metres and degrees (repeatable; the glTF's cameras "
-         "are rendered too)", kSolve,
+         "a camera, metres and degrees: rendered and judged for glare by solve, judged for glare every "
+         "occupied hour by annual (repeatable; the model's cameras and views are too)", kFiles,
          [](Parsed& p, auto& o, auto& v) { p.solve.views.push_back(*parseView(v, o)); }, true},
         {"--shade", "GROUP=open|closed", kGroupSky,
          "the state of a shade group (--materials \"shade\", glTF extras) in this solve; GROUP * is every "
@@ -315,11 +315,21 @@ const std::vector<OptionSpec>& optionTable() {
          }, true},
         {"--glare-threshold", "L", kGroupOutput,
          "glare sources: pixels above L cd/m2 (default 2000, evalglare's), or L times the view's mean luminance "
-         "when L <= 100", kSolve,
+         "when L <= 100", kFiles,
          [](Parsed& p, auto& o, auto& v) { p.solve.glare.options.threshold = inRange(parseNumber(v, o), 0.1, 1e9, o); }},
         {"--glare-low-light", "", kGroupOutput,
-         "apply DGP's low-light correction below 1000 lx (as dcglare does; off by default, as in evalglare)", kSolve,
-         [](Parsed& p, auto&, auto&) { p.solve.glare.options.low_light = true; }},
+         "apply DGP's low-light correction below 1000 lx (default: off for solve, as in evalglare; on for "
+         "annual, as in dcglare)", kFiles,
+         [](Parsed& p, auto&, auto&) { p.glare_low_light = true; }},
+        {"--no-glare-low-light", "", kGroupOutput, "leave DGP's low-light correction out (annual's default is on)",
+         kFiles, [](Parsed& p, auto&, auto&) { p.glare_low_light = false; }},
+        {"--glare-fisheye", "PIXELS", kGroupAnnual,
+         "size of the hourly fisheyes glare is judged from (default " + std::to_string(a.glare.fisheye_size) +
+             "; the sun's disc is a source of its true size at any size)", kAnnual,
+         [](Parsed& p, auto& o, auto& v) { ann(p).glare.fisheye_size = int(inRange(parseInteger(v, o), 32, 1024, o)); }},
+        {"--glare-simplified", "", kGroupAnnual,
+         "also the simplified DGPs from the vertical illuminance alone (blind to the sun's disc; screening only)",
+         kAnnual, [](Parsed& p, auto&, auto&) { ann(p).glare.simplified = true; }},
         {"--image-scale", "linear|log", kGroupOutput, "false-colour scale of the isolux pictures (default linear)", kFiles,
          [](Parsed& p, auto& o, auto& v) {
            if (v == "linear") {
@@ -624,6 +634,19 @@ std::optional<ViewSpec> parseView(const std::string& text, const std::string& op
   return v;
 }
 
+std::vector<ViewCamera> extraViews(const std::vector<ViewSpec>& specs) {
+  std::vector<ViewCamera> views;
+  for (size_t i = 0; i < specs.size(); ++i) {
+    ViewCamera v;
+    v.name = "view " + std::to_string(i + 1);
+    v.position = specs[i].position;
+    v.direction = specs[i].direction;
+    v.yfov_degrees = specs[i].fov_degrees;
+    views.push_back(v);
+  }
+  return views;
+}
+
 std::string helpText(const std::string& command) {
   const CommandInfo* c = findCommand(command);
   if (!c) return overview();
@@ -709,6 +732,7 @@ Parsed parseArguments(const std::vector<std::string>& args) {
   if (command != kCheck && s.out_dir.empty()) {
     throw InputError("option --out", "", "is required: where should the results go?");
   }
+  s.glare.options.low_light = parsed.glare_low_light.value_or(false);
   if (command == kSolve) {
     parsed.action = Action::Solve;
   } else if (command == kAnnual) {
@@ -720,6 +744,9 @@ Parsed parseArguments(const std::vector<std::string>& args) {
     parsed.annual.out_dir = s.out_dir;
     parsed.annual.quiet = s.quiet;
     parsed.annual.images = s.images;
+    ar.extra_views = extraViews(s.views);
+    ar.glare.glare.threshold = s.glare.options.threshold;
+    ar.glare.glare.low_light = parsed.glare_low_light.value_or(true);
   } else {
     parsed.action = Action::Check;
     parsed.check.request = s.request;

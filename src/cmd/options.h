@@ -67,7 +67,12 @@ struct Parsed {
   CheckCommand check;
   ConvertCommand convert;
   std::string text;      // for Help, Version and Usage
+  // --glare-low-light / --no-glare-low-light where given: the commands' defaults differ.
+  std::optional<bool> glare_low_light;
 };
+
+// The --view cameras, named "view 1", "view 2", ... in the order given.
+std::vector<ViewCamera> extraViews(const std::vector<ViewSpec>& specs);
 
 // args excludes the program name: {"solve", "room.gltf", "--sky", "none", ...}. Both
 // `--option value` and `--option=value` are accepted. Throws InputError("option --x", "", what)

@@ -27,16 +27,7 @@ int runSolveCommand(const SolveCommand& command) {
   if (!command.quiet) announceLongRun(estimateSolve(command.request), progress);
   const SolveResult result = runSolve(command.request, progress);
   if (!result.sensors.empty()) out.write("sensors.csv", sensorsCsv(result));
-  std::vector<ViewCamera> extra;
-  for (size_t i = 0; i < command.views.size(); ++i) {
-    ViewCamera v;
-    v.name = "view " + std::to_string(i + 1);
-    v.position = command.views[i].position;
-    v.direction = command.views[i].direction;
-    v.yfov_degrees = command.views[i].fov_degrees;
-    extra.push_back(v);
-  }
-  const auto views = viewsOf(result.scene, extra, command.images.view_width);
+  const auto views = viewsOf(result.scene, extraViews(command.views), command.images.view_width);
   GlbInfo glb;
   out.write("mesh.glb", meshGlb(result, GlbOptions{}, &glb));
   progress.begin("glare", double(views.size()));

@@ -479,6 +479,11 @@ glm::dvec3 fisheyeDirection(int size, int row, int col) {
   return directionAt(pixelEdgeU(size, col) + h / 2, pixelEdgeV(size, row) - h / 2);
 }
 
+glm::dvec3 fisheyeDirectionAt(double u, double v) {
+  if (!std::isfinite(u) || !std::isfinite(v)) throw InputError("fisheye", "", "image coordinates must be finite");
+  return directionAt(u, v);
+}
+
 double fisheyePixelSolidAngle(int size, int row, int col) {
   requirePixel(size, row, col);
   return pixelMeasures(size, row, col).x;
@@ -605,10 +610,17 @@ std::string_view glareClassName(GlareClass cls) {
 }
 
 GlareResult evaluateGlare(const FisheyeImage& image, const GlareOptions& options,
-                          std::vector<int>* source_of_pixel) {
+                          std::vector<int>* source_of_pixel, std::span<const GlareSource> disc_sources) {
   GlareResult result;
   result.sources = findGlareSources(image, options, source_of_pixel);
   result.ev = illuminance(image, *pixelTable(image.size));
+  for (std::size_t i = 0; i < disc_sources.size(); ++i) {
+    const GlareSource& s = disc_sources[i];
+    requireValidSource(s, result.sources.size());
+    if (!(s.direction.z > 0)) throw InputError("glare source", "", "a disc source must lie in front of the view");
+    result.ev += s.luminance * s.solid_angle * glm::normalize(s.direction).z;
+    result.sources.push_back(s);
+  }
   result.dgp_no_correction = dgp(result.ev, result.sources, options.constants);
   result.dgp = result.dgp_no_correction * (options.low_light ? lowLightFactor(result.ev) : 1.0);
   result.cls = classify(result.dgp);

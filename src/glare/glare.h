@@ -42,6 +42,9 @@ struct FisheyeImage {
 // The direction through the pixel's centre. A pixel whose centre lies outside the circle
 // (r > 1) only counts with its sliver inside, so it gets the rim direction at the same azimuth.
 glm::dvec3 fisheyeDirection(int size, int row, int col);
+// The direction at image coordinates (u, v) scaled to the unit disc (u right, v up, the centre
+// 0, 0); beyond the circle, the rim direction at the same azimuth.
+glm::dvec3 fisheyeDirectionAt(double u, double v);
 
 // The solid angle of the pixel's part inside the circle, in sr: Gauss-Legendre quadrature of the
 // projection's Jacobian dω/dA = (π/2) sin(θ)/r (image coordinates scaled to the unit disc) over
@@ -141,8 +144,13 @@ struct GlareResult {
 };
 
 // `source_of_pixel`: where given, per pixel -1 or the index into the result's sources (as
-// sourceMask, from the same detection).
+// sourceMask, from the same detection). `disc_sources`: sources known apart from the image and
+// not drawn in it (the sun's disc at its true size, where the annual run's fisheye is too coarse
+// to draw it: a disc smeared over a pixel would lose most of its L^2 omega), each adding
+// L omega cos(theta) to Ev and appended to the sources, as evalglare's peak extraction would
+// split it off; a threshold relative to the mean luminance does not see them.
 GlareResult evaluateGlare(const FisheyeImage& image, const GlareOptions& options = {},
-                          std::vector<int>* source_of_pixel = nullptr);
+                          std::vector<int>* source_of_pixel = nullptr,
+                          std::span<const GlareSource> disc_sources = {});
 
 }  // namespace dayflux::glare

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "io/annual_glare_outputs.h"
 #include "io/results.h"
 #include "io/sensor_status.h"
 
@@ -194,6 +195,7 @@ std::vector<std::string> complianceTable(const annual::AnnualRequest& q, const a
                   annual::en17037::levelName(p.daylight_factor.highest));
     lines.push_back(buf);
   }
+  for (const std::string& line : glareComplianceLines(r)) lines.push_back(line);
   return lines;
 }
 
@@ -234,6 +236,7 @@ nlohmann::ordered_json annualSummary(const annual::AnnualRequest& q, const annua
                   {"sensors_counted", counted}};
   j["lm83"] = lm83Json(q, r);
   j["en17037"] = en17037Json(r);
+  if (!r.glare.empty()) j["glare"] = annualGlareJson(q, r);
   nlohmann::ordered_json sensors;
   sensors["flagged"] = flaggedJson(status);
   sensors["inside_geometry"] = insideGeometryIndices(status);
@@ -250,6 +253,7 @@ nlohmann::ordered_json annualSummary(const annual::AnnualRequest& q, const annua
   for (const auto& s : c.timings) t["coefficients: " + s.name] = s.seconds;
   t["coefficients"] = r.coefficient_seconds;
   t["hourly evaluation"] = r.hourly_seconds;
+  if (!r.glare.empty()) t["hourly evaluation: glare"] = r.glare_seconds;
   t["total"] = r.total_seconds;
   j["timings_s"] = t;
   j["gl"] = {{"backend", c.gl.backend}, {"renderer", c.gl.renderer}, {"version", c.gl.version}};

@@ -11,21 +11,6 @@ namespace dayflux {
 
 namespace {
 
-struct ViewFrame {
-  glm::dvec3 right, up, forward;
-  glm::dvec3 toWorld(const glm::dvec3& d) const { return d.x * right + d.y * up + d.z * forward; }
-};
-
-ViewFrame frameOf(const ViewCamera& view) {
-  ViewFrame f;
-  f.forward = glm::normalize(view.direction);
-  f.right = glm::cross(f.forward, view.up);
-  if (glm::length(f.right) < 1e-9) throw InputError("view " + view.name, "", "its up vector is parallel to its direction");
-  f.right = glm::normalize(f.right);
-  f.up = glm::cross(f.right, f.forward);
-  return f;
-}
-
 // One 90-degree face of the cube around the eye, rendered.
 struct CubeFace {
   glm::dvec3 direction, up, right;
@@ -42,7 +27,7 @@ struct CubeFace {
   }
 };
 
-std::array<CubeFace, 5> renderCube(SceneRenderer& renderer, const ViewCamera& view, const ViewFrame& f, int face_size) {
+std::array<CubeFace, 5> renderCube(SceneRenderer& renderer, const ViewCamera& view, const FisheyeFrame& f, int face_size) {
   std::array<CubeFace, 5> faces{{{f.forward, f.up, {}, {}},
                                  {f.right, f.up, {}, {}},
                                  {-f.right, f.up, {}, {}},
@@ -93,8 +78,8 @@ double sunThrough(SceneRenderer& renderer, const ViewCamera& view, const glm::dv
 // The disc is the pixels whose centres lie within the sun's radius. Their luminance carries the
 // sun's illuminance exactly (E_dn T over the pixels' solid angle, which differs from the disc's
 // by the pixels' quantisation), so the view's vertical illuminance is right at any size.
-bool paintSun(glare::FisheyeImage& image, const ViewFrame& f, const SunInView& sun, double through) {
-  const glm::dvec3 local(glm::dot(sun.to_sun, f.right), glm::dot(sun.to_sun, f.up), glm::dot(sun.to_sun, f.forward));
+bool paintSun(glare::FisheyeImage& image, const FisheyeFrame& f, const SunInView& sun, double through) {
+  const glm::dvec3 local = f.toLocal(sun.to_sun);
   if (local.z <= 0 || through <= 0) return false;
   const double cos_radius = std::cos(kSunRadius);
   std::vector<size_t> disc;
@@ -121,6 +106,16 @@ bool paintSun(glare::FisheyeImage& image, const ViewFrame& f, const SunInView& s
 
 }  // namespace
 
+FisheyeFrame fisheyeFrame(const ViewCamera& view) {
+  FisheyeFrame f;
+  f.forward = glm::normalize(view.direction);
+  f.right = glm::cross(f.forward, view.up);
+  if (glm::length(f.right) < 1e-9) throw InputError("view " + view.name, "", "its up vector is parallel to its direction");
+  f.right = glm::normalize(f.right);
+  f.up = glm::cross(f.right, f.forward);
+  return f;
+}
+
 double sunSolidAngle() { return 2 * kPiValue * (1 - std::cos(kSunRadius)); }
 
 glare::FisheyeImage renderFisheye(SceneRenderer& renderer, const std::vector<glm::dvec3>& vertex_luminance,
@@ -128,7 +123,7 @@ glare::FisheyeImage renderFisheye(SceneRenderer& renderer, const std::vector<glm
                                   const ViewCamera& view, int size, const std::optional<SunInView>& sun,
                                   bool* sun_seen) {
   DAYFLUX_CHECK_GT(size, 1);
-  const ViewFrame f = frameOf(view);
+  const FisheyeFrame f = fisheyeFrame(view);
   renderer.setVertexValues(vertex_luminance);
   renderer.setBackground(sky, sky_width, sky_height);
   // Faces at about the fisheye's resolution in its centre (a quarter circle of it per face).

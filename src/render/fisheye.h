@@ -19,6 +19,17 @@ struct SunInView {
   double normal_illuminance = 0;  // lux
 };
 
+// A view's axes, as the fisheye reads them: x right, y up, z forward. Throws InputError naming
+// the view when its up vector is parallel to its direction.
+struct FisheyeFrame {
+  glm::dvec3 right{1, 0, 0}, up{0, 1, 0}, forward{0, 0, 1};
+  glm::dvec3 toWorld(const glm::dvec3& d) const { return d.x * right + d.y * up + d.z * forward; }
+  glm::dvec3 toLocal(const glm::dvec3& w) const {
+    return {glm::dot(w, right), glm::dot(w, up), glm::dot(w, forward)};
+  }
+};
+FisheyeFrame fisheyeFrame(const ViewCamera& view);
+
 // The sun's angular radius (rad) and solid angle (sr).
 inline constexpr double kSunRadius = 0.533 / 2 * 3.14159265358979323846 / 180;
 double sunSolidAngle();

@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -232,4 +233,67 @@ TEST_CASE("cli: EN 17037: the daylight-factor method's level follows from annual
   const AnnualRun april = annualOf(dir, "april", {"--sunlight-date", "04-01"});
   CHECK(april.run.status == 2);
   CHECK(april.run.err.find("--sunlight-date") != std::string::npos);
+}
+
+TEST_CASE("cli: annual glare: glare.csv has every occupied hour of each view, summary.json and stdout its levels") {
+  TempDir out("annual-glare");
+  const auto r = runDayflux({"annual", kRoom, "--epw", kEpw, "--grid", "0.8:1.0", "--element-size", "0.5",
+                             "--view", "1.5,1.0,3.0:0,0,1:60", "--view", "1.5,1.0,3.0:0,0,-1:60",
+                             "--glare-fisheye", "64", "--glare-simplified", "--out", out.path().string(), "--quiet"});
+  CAPTURE(r.err);
+  REQUIRE(r.status == 0);
+  std::istringstream csv(readFile(out.path() / "glare.csv"));
+  std::string line;
+  std::getline(csv, line);
+  CHECK(line == "view,month,day,hour,ev_lux,dgp,class,ev_lux_lm83,dgp_lm83,class_lm83,dgps_simplified");
+  std::map<std::string, int> rows;
+  std::map<std::string, std::map<std::string, int>> classes;
+  while (std::getline(csv, line)) {
+    const auto f = dayflux::test::csvFields(line);
+    REQUIRE(f.size() == 11);
+    ++rows[f[0]];
+    ++classes[f[0]][f[6]];
+    const double hour = std::stod(f[3]);
+    CHECK(hour >= 9);  // 08:00-18:00: EPW hours 9 .. 18
+    CHECK(hour <= 18);
+    CHECK(f[5] == f[8]);  // no shades: LM-83's hours are the open ones
+  }
+  CHECK(rows["view 1"] == 3650);
+  CHECK(rows["view 2"] == 3650);
+  const auto summary = nlohmann::json::parse(readFile(out.path() / "summary.json"));
+  const auto& views = summary["glare"]["views"];
+  REQUIRE(views.size() == 2);
+  for (const auto& v : views) {
+    const std::string name = v["view"];
+    CAPTURE(name);
+    CHECK(v["occupied_hours"] == 3650);
+    // The summary's tallies are glare.csv's, class by class.
+    for (const char* c : {"imperceptible", "perceptible", "disturbing", "intolerable"}) {
+      CHECK(v["shades_open"]["hours_per_class"][c].get<int>() == classes[name][c]);
+    }
+    CHECK(!v.contains("shades_lm83"));
+  }
+  // Facing the window the sun is seen some hours; facing away, never.
+  CHECK(views[0]["sun_in_view_hours"].get<int>() > 0);
+  CHECK(views[1]["sun_in_view_hours"].get<int>() == 0);
+  CHECK(summary["glare"]["low_light_correction"] == true);
+  CHECK(summary["glare"]["fisheye_pixels"] == 64);
+  CHECK(r.out.find("EN 17037 glare, view 'view 1':") != std::string::npos);
+  CHECK(std::filesystem::file_size(out.path() / "view-view-1-dgp-year.png") > 100);
+}
+
+TEST_CASE("cli: annual glare options are checked") {
+  TempDir out("annual-glare-bad");
+  for (const std::vector<std::string>& bad : {std::vector<std::string>{"--glare-fisheye", "8"},
+                                              std::vector<std::string>{"--glare-fisheye", "big"},
+                                              std::vector<std::string>{"--view", "1,1:0,0,1:60"}}) {
+    std::vector<std::string> args{"annual", kRoom, "--epw", kEpw, "--grid", "0.8:1.0"};
+    args.insert(args.end(), bad.begin(), bad.end());
+    args.insert(args.end(), {"--out", out.path().string(), "--quiet"});
+    const auto r = runDayflux(args);
+    CAPTURE(r.err);
+    CHECK(r.status == 2);
+    CHECK(r.err.find(bad[0]) != std::string::npos);
+    CHECK(std::filesystem::is_empty(out.path()));
+  }
 }

@@ -96,7 +96,9 @@ TEST_CASE("cli: dayflux solve --help lists solve's options only, grouped, with u
   CHECK(annual.status == 0);
   CHECK(has(annual.out, "--epw FILE"));
   CHECK_FALSE(has(annual.out, "--sky "));
-  CHECK_FALSE(has(annual.out, "--view"));
+  CHECK_FALSE(has(annual.out, "--shade GROUP"));  // solve's: annual operates the shades itself
+  CHECK(has(annual.out, "--view"));                // annual judges views for glare every hour
+  CHECK(has(annual.out, "--glare-fisheye PIXELS"));
 
   const auto check = runDayflux({"check", "-h"});
   CHECK(check.status == 0);

@@ -1,0 +1,115 @@
+#include "annual/annual_glare.h"
+
+#include <cmath>
+
+#include "annual/standards_year.h"
+#include "core/error.h"
+#include "render/fisheye.h"
+
+namespace dayflux::annual {
+
+bool setInUse(const Scene& scene, const CoefficientSet& set, const std::vector<int>& operable, uint32_t closed) {
+  if (set.group < 0) return true;
+  if (!scene.shade_groups[size_t(set.group)].operable) return set.closed;
+  for (size_t k = 0; k < operable.size(); ++k) {
+    if (operable[k] == set.group) return set.closed == (((closed >> k) & 1u) != 0);
+  }
+  return false;
+}
+
+GlareYear::GlareYear(const Scene& scene, const std::vector<CoefficientSet>& sets, const AnnualGlareOptions& options,
+                     size_t records)
+    : scene_(scene), sets_(sets), options_(options), operable_(operableGroups(scene)) {
+  if (sets.empty()) return;
+  const auto& first = sets.front().coefficients.views;
+  for (const CoefficientSet& set : sets) DAYFLUX_CHECK_EQ(set.coefficients.views.size(), first.size());
+  for (const ViewCoefficients& v : first) {
+    ViewGlareYear y;
+    y.view = v.view.name;
+    y.open.resize(records);
+    y.lm83.resize(records);
+    y.occupied.assign(records, false);
+    if (options.simplified) y.simplified.assign(records, 0.0f);
+    views_.push_back(std::move(y));
+  }
+}
+
+HourGlare GlareYear::evaluate(size_t view, const HourOutside& hour, uint32_t closed, bool* sun_seen) {
+  const ViewCoefficients& any = sets_.front().coefficients.views[view];
+  glare::FisheyeImage image;
+  image.size = any.size;
+  image.luminance.assign(size_t(any.size) * size_t(any.size), 0.0f);
+  double through = 0;
+  for (const CoefficientSet& set : sets_) {
+    if (!setInUse(scene_, set, operable_, closed)) continue;
+    const ViewCoefficients& v = set.coefficients.views[view];
+    addViewImage(v, hour, image.luminance);
+    if (hour.sun_index >= 0) through += v.sun_through[size_t(hour.sun_index)];
+  }
+  std::vector<glare::GlareSource> disc;
+  if (hour.sun_index >= 0 && hour.direct_normal > 0 && through > 0) {
+    const glm::dvec3 local = glm::normalize(glm::dvec3(any.sun_in_view[size_t(hour.sun_index)]));
+    glare::GlareSource sun;
+    sun.solid_angle = sunSolidAngle();
+    sun.luminance = through * hour.direct_normal / sun.solid_angle;
+    sun.direction = local;
+    sun.position_index = glare::positionIndex(local);
+    sun.pixels = 0;
+    disc.push_back(sun);
+  }
+  if (sun_seen) *sun_seen = !disc.empty();
+  const glare::GlareResult g = glare::evaluateGlare(image, options_.glare, nullptr, disc);
+  return {float(g.ev), float(g.dgp)};
+}
+
+void GlareYear::addHour(size_t record, bool occupied, const HourOutside& hour, uint32_t closed) {
+  if (!occupied) return;
+  for (size_t v = 0; v < views_.size(); ++v) {
+    ViewGlareYear& y = views_[v];
+    y.occupied[record] = true;
+    bool sun_seen = false;
+    y.open[record] = evaluate(v, hour, 0, &sun_seen);
+    y.lm83[record] = closed == 0 ? y.open[record] : evaluate(v, hour, closed, nullptr);
+    if (sun_seen) ++y.sun_in_view_hours;
+    if (options_.simplified) y.simplified[record] = float(glare::simplifiedDgp(y.open[record].ev));
+  }
+}
+
+void GlareYear::addDarkHour(size_t record, bool occupied) {
+  if (!occupied) return;
+  // No light: DGP's constant term, which the low-light correction takes almost to 0.
+  const double factor = options_.glare.low_light ? glare::lowLightFactor(0) : 1.0;
+  const HourGlare dark{0.0f, float(glare::dgp(0, {}, options_.glare.constants) * factor)};
+  for (ViewGlareYear& y : views_) {
+    y.occupied[record] = true;
+    y.open[record] = y.lm83[record] = dark;
+    if (options_.simplified) y.simplified[record] = float(glare::simplifiedDgp(0));
+  }
+}
+
+namespace {
+
+GlareYearSummary summarize(const std::vector<HourGlare>& hours, const std::vector<bool>& occupied) {
+  GlareYearSummary s;
+  std::vector<float> usage;
+  for (size_t h = 0; h < hours.size(); ++h) {
+    if (!occupied[h]) continue;
+    usage.push_back(hours[h].dgp);
+    ++s.hours_per_class[size_t(glare::classify(hours[h].dgp))];
+  }
+  s.en17037 = en17037::glareCriterion(usage);
+  return s;
+}
+
+}  // namespace
+
+std::vector<ViewGlareYear> GlareYear::result() const {
+  std::vector<ViewGlareYear> out = views_;
+  for (ViewGlareYear& y : out) {
+    y.open_summary = summarize(y.open, y.occupied);
+    y.lm83_summary = summarize(y.lm83, y.occupied);
+  }
+  return out;
+}
+
+}  // namespace dayflux::annual
