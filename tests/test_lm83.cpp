@@ -13,6 +13,7 @@
 #include "annual/epw.h"
 #include "annual/lm83.h"
 #include "annual/metrics.h"
+#include "annual/standards_year.h"
 #include "core/error.h"
 
 using namespace dayflux::annual;
@@ -516,4 +517,47 @@ TEST_CASE("lm83: parseDstRule takes none, us, eu and names them when it refuses"
   }
   CHECK(describeDaylightSaving(DstRule::UnitedStates, 2023).find("2023") != std::string::npos);
   CHECK(describeDaylightSaving(DstRule::None, 2023).find("none") != std::string::npos);
+}
+
+TEST_CASE("lm83: a closed group that still passes beam (switched glazing) counts its closed beam") {
+  // 50 points, 2 % = 1 point. Group A's open beam puts 2000 lx on points 0..3; closed (a tinted
+  // pane) it still puts 1200 lx on point 0 and 600 lx on points 1..3.
+  const std::vector<float> unshaded(50, 0.0f);
+  std::vector<float> open(50, 0.0f), tinted(50, 0.0f);
+  for (int p = 0; p < 4; ++p) open[p] = 2000;
+  tinted[0] = 1200;
+  for (int p = 1; p < 4; ++p) tinted[p] = 600;
+  const std::vector<std::span<const float>> groups{open}, closed{tinted};
+  const ShadeChoice one = chooseShades(unshaded, groups, {}, {}, {}, closed);
+  CHECK(one.closed == 1u);
+  CHECK(one.within_limit);
+  CHECK(one.share_open == doctest::Approx(8.0));
+  CHECK(one.share_chosen == doctest::Approx(2.0));  // point 0 is still sunlit, exactly at the limit
+  // A second point left at 1000 lx (inclusive) behind the tint: 4 %, nothing complies.
+  tinted[1] = 1000;
+  const ShadeChoice over = chooseShades(unshaded, groups, {}, {}, {}, closed);
+  CHECK(over.closed == 1u);
+  CHECK(!over.within_limit);
+  CHECK(over.share_chosen == doctest::Approx(4.0));
+  // Without the closed beams a closed group passes none (a diffusing shade).
+  CHECK(chooseShades(unshaded, groups, {}).share_chosen == 0);
+}
+
+TEST_CASE("lm83: the sets' sum gives the rule each group's closed beam") {
+  // One operable group in two sets (open, closed). Its closed set still has beam (switched
+  // glazing) on point 0 of 50: the rule, fed by combineSets, counts it.
+  dayflux::Scene scene;
+  scene.shade_groups.push_back({"tint", 0, 0, true, "test"});
+  std::vector<CoefficientSet> sets(2);
+  sets[0].group = sets[1].group = 0;
+  sets[1].closed = true;
+  std::vector<float> open_direct(50, 0.0f), closed_direct(50, 0.0f);
+  for (int p = 0; p < 4; ++p) open_direct[p] = 2000;
+  closed_direct[0] = 1200;
+  const std::vector<std::vector<float>> totals{open_direct, closed_direct}, directs{open_direct, closed_direct};
+  const HourLight light = combineSets(scene, sets, totals, directs, {}, ShadingRule{});
+  CHECK(light.choice.closed == 1u);
+  CHECK(light.choice.share_chosen == doctest::Approx(2.0));
+  CHECK(light.chosen[0] == 1200);
+  CHECK(light.all_open[0] == 2000);
 }

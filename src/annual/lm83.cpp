@@ -40,9 +40,9 @@ double directValue(float value, std::size_t sensor) {
 class ShareProblem {
  public:
   ShareProblem(std::span<const float> unshaded, std::span<const std::span<const float>> groups,
-               const std::vector<bool>& counted, std::span<const double> areas,
-               const ShadingRule& rule)
-      : unshaded_(unshaded), groups_(groups), rule_(rule) {
+               std::span<const std::span<const float>> groups_closed, const std::vector<bool>& counted,
+               std::span<const double> areas, const ShadingRule& rule)
+      : unshaded_(unshaded), groups_(groups), closed_(groups_closed), rule_(rule) {
     checkSizes(counted, areas);
     for (std::size_t s = 0; s < unshaded.size(); ++s) addSensor(s, counted, areas);
     findReachingGroups();
@@ -72,6 +72,8 @@ class ShareProblem {
   void checkSizes(const std::vector<bool>& counted, std::span<const double> areas) const {
     const std::size_t n = unshaded_.size();
     for (const auto& g : groups_) DAYFLUX_CHECK_EQ(g.size(), n);
+    if (!closed_.empty()) DAYFLUX_CHECK_EQ(closed_.size(), groups_.size());
+    for (const auto& g : closed_) DAYFLUX_CHECK_EQ(g.size(), n);
     if (!counted.empty()) DAYFLUX_CHECK_EQ(counted.size(), n);
     if (!areas.empty()) DAYFLUX_CHECK_EQ(areas.size(), n);
   }
@@ -105,13 +107,17 @@ class ShareProblem {
   double directAt(std::size_t s, std::uint32_t closed) const {
     double e = directValue(unshaded_[s], s);
     for (std::size_t g = 0; g < groups_.size(); ++g) {
-      if (!(closed >> g & 1u)) e += directValue(groups_[g][s], s);
+      if (!(closed >> g & 1u)) {
+        e += directValue(groups_[g][s], s);
+      } else if (!closed_.empty()) {
+        e += directValue(closed_[g][s], s);
+      }
     }
     return e;
   }
 
   std::span<const float> unshaded_;
-  std::span<const std::span<const float>> groups_;
+  std::span<const std::span<const float>> groups_, closed_;
   const ShadingRule& rule_;
   std::vector<std::size_t> candidates_;
   std::vector<double> weights_;
@@ -196,10 +202,11 @@ void ShadingRule::validate() const {
 ShadeChoice chooseShades(std::span<const float> unshaded_direct,
                          std::span<const std::span<const float>> group_direct,
                          const std::vector<bool>& counted, const ShadingRule& rule,
-                         std::span<const double> areas) {
+                         std::span<const double> areas,
+                         std::span<const std::span<const float>> group_direct_closed) {
   checkedGroupCount(group_direct.size());
   rule.validate();
-  const ShareProblem problem(unshaded_direct, group_direct, counted, areas, rule);
+  const ShareProblem problem(unshaded_direct, group_direct, group_direct_closed, counted, areas, rule);
   const double open_weight = problem.sunlitWeight(0);
   if (problem.withinLimit(open_weight)) return makeChoice(problem, open_weight, {0, open_weight});
   // Closing can only lower the share, so if closing everything does not reach the limit no

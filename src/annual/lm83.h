@@ -49,8 +49,10 @@ struct ShadeChoice {
 
 // Decides one hour. Per sensor: `unshaded_direct` is the beam-only illuminance (no sky, no
 // interreflection) through windows without shades; `group_direct[g]` the same through group g's
-// windows with its shade open. A closed shade passes no beam, so a point's direct illuminance is
-// unshaded + the sum over open groups. The share counts only sensors with `counted` set (empty:
+// windows with its shade open, and `group_direct_closed[g]` (empty: none) with it closed: no beam
+// through a diffusing shade (but an outdoor sensor's own sun), the beam through the tinted pane
+// of switched glazing. A point's direct illuminance is unshaded + each group's open or closed
+// beam; closing never adds beam. The share counts only sensors with `counted` set (empty:
 // all; flagged sensors are out of numerator and denominator), weighted by `areas` (empty: equal).
 //
 // The combination (LM-83 does not say, as far as could be found):
@@ -77,7 +79,8 @@ struct ShadeChoice {
 ShadeChoice chooseShades(std::span<const float> unshaded_direct,
                          std::span<const std::span<const float>> group_direct,
                          const std::vector<bool>& counted, const ShadingRule& rule = {},
-                         std::span<const double> areas = {});
+                         std::span<const double> areas = {},
+                         std::span<const std::span<const float>> group_direct_closed = {});
 
 // ---- the year ----
 

@@ -33,10 +33,15 @@ std::vector<CoefficientSet> computeCoefficientSets(const Scene& scene, const std
     r.exterior = exterior;
     // This set's group passes light (through its shade when closed); every other window is blocked.
     r.surface_states = surfaceStates(scene, [&, group = group, closed = closed](int g) {
-      return g != group ? TransitionState::Blocked : closed ? TransitionState::Shaded : TransitionState::Clear;
+      return g != group ? TransitionState::Blocked
+             : closed   ? closedState(scene.shade_groups[size_t(g)])
+                        : TransitionState::Clear;
     });
     r.outdoor_view = unshaded ? group < 0 : group == 0;
-    set.coefficients = computeCoefficients(scene, sensors, r, progress);
+    // A closed switched glazing is its windows' closed glass, in this set alone.
+    const bool switched = closed && !scene.shade_groups[size_t(group)].diffusing();
+    set.coefficients = computeCoefficients(
+        switched ? switchedScene(scene, [group = group](int g) { return g == group; }) : scene, sensors, r, progress);
     sets.push_back(std::move(set));
   }
   return sets;

@@ -53,9 +53,12 @@ HourLight combineSets(const Scene& scene, const std::vector<CoefficientSet>& set
   // Fixed shades pass no beam: the direct light with the operable ones open is the unshaded
   // windows' and theirs.
   const std::vector<int> operable = operableGroups(scene);
-  std::vector<std::span<const float>> group_direct;
-  for (int g : operable) group_direct.emplace_back(directs[size_t(setOf(sets, g, false))]);
-  light.choice = chooseShades(unshaded_direct, group_direct, counted, rule);
+  std::vector<std::span<const float>> group_direct, group_direct_closed;
+  for (int g : operable) {
+    group_direct.emplace_back(directs[size_t(setOf(sets, g, false))]);
+    group_direct_closed.emplace_back(directs[size_t(setOf(sets, g, true))]);
+  }
+  light.choice = chooseShades(unshaded_direct, group_direct, counted, rule, {}, group_direct_closed);
   light.all_open = fixed_total;
   light.chosen = fixed_total;
   addTo(light.direct_all_open, unshaded_direct);

@@ -37,7 +37,7 @@ bool hasEmission(const Scene& scene, Role r) {
 std::vector<TransitionState> solveStates(const Scene& scene, const std::vector<bool>& closed) {
   if (std::find(closed.begin(), closed.end(), true) == closed.end()) return {};
   return surfaceStates(scene, [&](int g) {
-    return g >= 0 && closed[size_t(g)] ? TransitionState::Shaded : TransitionState::Clear;
+    return g >= 0 && closed[size_t(g)] ? closedState(scene.shade_groups[size_t(g)]) : TransitionState::Clear;
   });
 }
 
@@ -134,6 +134,8 @@ SolveResult solveScene(Scene scene_in, const SolveRequest& request, Progress& pr
   record("checks");
 
   result.closed_shades = closedShadeGroups(scene, request);
+  // Switched glazing closed: its windows are the closed glass for everything that follows.
+  result.scene = switchedScene(result.scene, [&](int g) { return result.closed_shades[size_t(g)]; });
   const std::vector<TransitionState> states = solveStates(scene, result.closed_shades);
   progress.begin("meshing");
   result.mesh = buildMesh(scene, request.mesh);

@@ -145,10 +145,17 @@ std::string sceneGlb(const Scene& scene, const std::vector<std::string>& report)
     Value::Object dayflux{{"role", text(roleName(s.role))}, {"source", text(s.name)}};
     if (s.shade_group >= 0) {
       const ShadeGroup& g = scene.shade_groups[size_t(s.shade_group)];
-      dayflux["shade"] = Value(Value::Object{{"group", text(g.identifier)},
-                                             {"transmittance", Value(g.transmittance)},
-                                             {"reflectance", Value(g.reflectance)},
-                                             {"operable", Value(g.operable)}});
+      if (g.diffusing()) {
+        dayflux["shade"] = Value(Value::Object{{"group", text(g.identifier)},
+                                               {"transmittance", Value(g.transmittance)},
+                                               {"reflectance", Value(g.reflectance)},
+                                               {"operable", Value(g.operable)}});
+      } else {
+        int& closed = material_index[size_t(g.closed_glazing)];
+        if (closed < 0) closed = addMaterial(m, scene.materials[size_t(g.closed_glazing)]);
+        dayflux["shade"] = Value(Value::Object{
+            {"group", text(g.identifier)}, {"closed_glazing", Value(closed)}, {"operable", Value(g.operable)}});
+      }
     }
     node.extras = Value(Value::Object{{"dayflux", Value(dayflux)}});
     m.nodes.push_back(node);

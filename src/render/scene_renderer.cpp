@@ -58,7 +58,8 @@ SceneRenderer::SceneRenderer(gl::Context& context, const Scene& scene, const Mes
   };
   auto shaded = [&](const Element& e) {
     const int g = scene.surfaces[e.surface].shade_group;
-    return isTransition(e.role) && g >= 0 && size_t(g) < closed_shades.size() && closed_shades[size_t(g)];
+    return isTransition(e.role) && g >= 0 && size_t(g) < closed_shades.size() && closed_shades[size_t(g)] &&
+           scene.shade_groups[size_t(g)].diffusing();
   };
   auto glass = [&](const Element& e) { return isTransition(e.role) && !shaded(e); };
   single_first_ = 0;

@@ -47,8 +47,9 @@ std::optional<ShadeGroup> shadeFrom(const tinygltf::Value& extras, const std::st
   const std::string element = owner + ".extras.dayflux.shade";
   if (!shade.IsObject()) diag.fail(element, "expected an object with transmittance and reflectance");
   for (const std::string& key : shade.Keys()) {
-    if (key != "group" && key != "transmittance" && key != "reflectance" && key != "operable") {
-      diag.fail(element + "." + key, "unknown key (group, transmittance, reflectance, operable)");
+    if (key != "group" && key != "transmittance" && key != "reflectance" && key != "operable" &&
+        key != "closed_glazing") {
+      diag.fail(element + "." + key, "unknown key (group, transmittance, reflectance, operable, closed_glazing)");
     }
   }
   ShadeGroup g;
@@ -59,9 +60,19 @@ std::optional<ShadeGroup> shadeFrom(const tinygltf::Value& extras, const std::st
     }
     g.identifier = shade.Get("group").Get<std::string>();
   }
-  g.transmittance = fraction(shade, "transmittance", element, diag);
-  g.reflectance = fraction(shade, "reflectance", element, diag);
-  if (g.transmittance + g.reflectance > 1) diag.fail(element, "transmittance and reflectance sum to more than 1");
+  if (shade.Has("closed_glazing")) {
+    // Switched glazing: the glTF material its windows become when closed (the loader converts it).
+    const tinygltf::Value& m = shade.Get("closed_glazing");
+    if (!m.IsInt() || m.Get<int>() < 0) diag.fail(element + ".closed_glazing", "expected a glTF material index");
+    if (shade.Has("transmittance") || shade.Has("reflectance")) {
+      diag.fail(element, "switched glazing (closed_glazing) has no transmittance or reflectance of its own");
+    }
+    g.closed_glazing = m.Get<int>();
+  } else {
+    g.transmittance = fraction(shade, "transmittance", element, diag);
+    g.reflectance = fraction(shade, "reflectance", element, diag);
+    if (g.transmittance + g.reflectance > 1) diag.fail(element, "transmittance and reflectance sum to more than 1");
+  }
   if (shade.Has("operable")) {
     if (!shade.Get("operable").IsBool()) diag.fail(element + ".operable", "expected true or false");
     g.operable = shade.Get("operable").Get<bool>();

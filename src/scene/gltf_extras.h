@@ -18,7 +18,9 @@ std::optional<Role> roleFrom(const tinygltf::Value& extras, const std::string& o
                              const Diagnostics& diag);
 
 // The diffusing shade in extras.dayflux.shade of node `owner` ({"group", "transmittance",
-// "reflectance", "operable"}, as the --materials key); nullopt when there is none.
+// "reflectance", "operable"}, as the --materials key), or switched glazing ({"group",
+// "closed_glazing", "operable"}, closed_glazing then holding the glTF material's index for the
+// loader to convert); nullopt when there is none.
 std::optional<ShadeGroup> shadeFrom(const tinygltf::Value& extras, const std::string& owner,
                                     const Diagnostics& diag);
 

@@ -340,9 +340,16 @@ void Loader::addMeshInstance(int node_index, const glm::dmat4& world) {
 }
 
 // The shade group a window node's extras put it under; nodes naming one group must agree on it.
-int Loader::shadeGroupOf(const ShadeGroup& shade, const Surface& surface) {
+int Loader::shadeGroupOf(const ShadeGroup& shade_in, const Surface& surface) {
   if (!isTransition(surface.role)) {
-    diag_.fail(shade.defined_by, "a shade on " + surface.name + ", which is not a window or opening");
+    diag_.fail(shade_in.defined_by, "a shade on " + surface.name + ", which is not a window or opening");
+  }
+  ShadeGroup shade = shade_in;
+  if (!shade.diffusing()) {
+    const std::string element = shade.defined_by + ".closed_glazing";
+    if (size_t(shade.closed_glazing) >= model_.materials.size()) diag_.fail(element, "no such material");
+    shade.closed_glazing = materials_.sceneMaterial(shade.closed_glazing, element);
+    if (!scene_.materials[size_t(shade.closed_glazing)].glazed) diag_.fail(element, "the material is not glazing");
   }
   const int g = scene_.shadeGroupIndex(shade);
   if (g < 0) {

@@ -1,5 +1,7 @@
 #include "scene/honeybee_loader.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <map>
 #include <set>
@@ -92,6 +94,7 @@ class HoneybeeReader {
   void readShade(const json& shade, bool indoor, const ModifierSet* set, const std::string& path);
   void readOrphans();
   void readGridsAndViews();
+  void operateApertureGroups();
 
   std::string file_;
   const json& model_;
@@ -228,6 +231,50 @@ void HoneybeeReader::noteDynamic(const json& object, size_t surface, bool double
       }
     }
     group.states.push_back(std::move(state));
+  }
+}
+
+// An aperture group with glazed states becomes an operable group of switched glazing (scene.h's
+// ShadeGroup): its first state is the windows' open state and its second their closed one, as
+// honeybee's LM-83 recipe reads a group's default and shaded states. What the operable group
+// cannot carry is said: further states, state geometry (an awning), states that are not glass.
+void HoneybeeReader::operateApertureGroups() {
+  for (const DynamicGroup& group : scene_.dynamic_groups) {
+    const bool apertures = !group.surfaces.empty() &&
+                           std::all_of(group.surfaces.begin(), group.surfaces.end(),
+                                       [&](size_t s) { return scene_.surfaces[s].role == Role::Window; });
+    if (!apertures || group.states.size() < 2) continue;
+    const std::string name = "aperture group " + named(group.identifier);
+    auto glazed = [&](const DynamicState& st) {
+      return st.material >= 0 && scene_.materials[size_t(st.material)].glazed;
+    };
+    if (!glazed(group.states[0]) || !glazed(group.states[1])) {
+      scene_.warnings.push_back(name + ": its first two states are not both glass modifiers, so it is not operated "
+                                "(the windows keep their own modifier)");
+      continue;
+    }
+    ShadeGroup shade;
+    shade.identifier = group.identifier;
+    shade.operable = true;
+    shade.defined_by = "Honeybee " + name;
+    shade.closed_glazing = group.states[1].material;
+    const int g = scene_.shadeGroupIndex(shade);
+    DAYFLUX_CHECK_GE(g, 0);
+    for (size_t s : group.surfaces) {
+      scene_.surfaces[s].material = group.states[0].material;
+      scene_.surfaces[s].shade_group = g;
+    }
+    if (group.states.size() > 2) {
+      scene_.warnings.push_back(name + ": " + std::to_string(group.states.size()) + " states; LM-83's rule operates "
+                                "the first (" + named(group.states[0].name) + ", open) and the second (" +
+                                named(group.states[1].name) + ", closed), the others are left out");
+    }
+    const bool geometry = std::any_of(group.states.begin(), group.states.begin() + 2,
+                                      [](const DynamicState& st) { return !st.shades.empty(); });
+    if (geometry) {
+      scene_.warnings.push_back(name + ": the shade geometry its open or closed state adds is left out: a state "
+                                "changes the windows' glazing only");
+    }
   }
 }
 
@@ -452,6 +499,7 @@ Scene HoneybeeReader::read() {
   }
   readOrphans();
   readGridsAndViews();
+  operateApertureGroups();
   if (air_boundaries_ > 0) {
     scene_.warnings.push_back(std::to_string(air_boundaries_) +
                               " air boundary face(s) left open: the rooms on either side are one space");

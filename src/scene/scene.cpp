@@ -39,7 +39,7 @@ int Scene::shadeGroupIndex(const ShadeGroup& shade) {
     const ShadeGroup& known = shade_groups[g];
     if (known.identifier != shade.identifier) continue;
     const bool same = known.transmittance == shade.transmittance && known.reflectance == shade.reflectance &&
-                      known.operable == shade.operable;
+                      known.operable == shade.operable && known.closed_glazing == shade.closed_glazing;
     return same ? int(g) : -1;
   }
   shade_groups.push_back(shade);

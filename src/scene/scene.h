@@ -88,12 +88,18 @@ struct DynamicGroup {
 // turns all that comes through the glazing, beam sunlight included, into Lambertian light (tau
 // of it) and sends rho of the room's light back in; the rest it absorbs. An operable group is
 // drawn or not hour by hour (LM-83's rule); a fixed one is always drawn.
+//
+// Or, where `closed_glazing` names a glazed material, switched glazing (an electrochromic pane, a
+// Honeybee aperture group's shaded state): closed, its windows are glass of that material, which
+// passes light along its direction as any glazing does; transmittance and reflectance are unused.
 struct ShadeGroup {
   std::string identifier;
   double transmittance = 0;  // photopic, diffuse
   double reflectance = 0;    // photopic, its room side
   bool operable = true;
   std::string defined_by;    // where: "--materials rules[2]", for messages
+  int closed_glazing = -1;   // index into Scene::materials; -1: a diffusing shade
+  bool diffusing() const { return closed_glazing < 0; }
 };
 
 struct Scene {

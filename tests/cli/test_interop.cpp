@@ -294,3 +294,45 @@ TEST_CASE("interop: convert_camera_zfar_zero: every converted camera has a far p
     CHECK(p["zfar"].get<double>() > 9.42);
   }
 }
+
+TEST_CASE("interop: a Honeybee aperture group of glass states is operable switched glazing, and survives convert") {
+  TempDir dir("interop-aperture-group");
+  const std::string model = kHoneybee + "model_radiance_dynamic_states.hbjson";
+  auto solve = [&](const std::string& name, const std::string& file, bool closed, std::string* err = nullptr) {
+    std::vector<std::string> args = {"solve", file, "--grid", "0.8:1", "--hemicube", "64", "--sensor-hemicube", "64",
+                                     "--element-size", "0.5", "--out", (dir.path() / name).string(), "--quiet"};
+    if (closed) args.insert(args.end(), {"--shade", "ElectrochromicWindow=closed"});
+    const auto r = runDayflux(args);
+    CAPTURE(r.err);
+    REQUIRE(r.status == 0);
+    if (err) *err = r.err;
+    return readSensors(dir.path() / name / "sensors.csv");
+  };
+  std::string warnings;
+  const auto open = solve("open", model, false, &warnings);
+  const auto closed = solve("closed", model, true);
+  // What the operable group cannot carry is said.
+  CHECK(warnings.find("aperture group 'ElectrochromicWindow': 4 states") != std::string::npos);
+  CHECK(warnings.find("shade geometry") == std::string::npos);  // its first two states add none
+  REQUIRE(open.size() == closed.size());
+  size_t darker = 0;
+  for (size_t i = 0; i < open.size(); ++i) {
+    if (open[i].status != "ok") continue;
+    CHECK(closed[i].lux <= open[i].lux * (1 + 1e-9));
+    darker += closed[i].lux < 0.9 * open[i].lux;
+  }
+  CHECK(darker > 0);  // the room behind the group: its second state passes 0.29 of 0.44
+
+  // convert keeps the group's closed glazing: the glTF solved closed equals the model solved closed.
+  const auto glb = (dir.path() / "dynamic.glb").string();
+  const auto converted = runDayflux({"convert", model, glb, "--quiet"});
+  CAPTURE(converted.err);
+  REQUIRE(converted.status == 0);
+  CHECK(readFile(glb).find("\"closed_glazing\"") != std::string::npos);
+  const auto closed_glb = solve("closed-glb", glb, true);
+  REQUIRE(closed_glb.size() == closed.size());
+  for (size_t i = 0; i < closed.size(); ++i) {
+    if (closed[i].status != "ok") continue;
+    CHECK(closed_glb[i].lux == doctest::Approx(closed[i].lux).epsilon(0.005));
+  }
+}

@@ -328,3 +328,73 @@ TEST_CASE("shades: --shade names a group the model has, and a fixed shade stays 
   r.shade_states = {{"roof", false}};
   CHECK_THROWS_WITH_AS(closedShadeGroups(scene, r), doctest::Contains("fixed shade"), InputError);
 }
+
+namespace {
+
+const test::ValidationCase kSwitchedGlazing{
+    "Shades", "switched glazing (an aperture group's tinted state)",
+    "floor points of a black box whose ceiling is a window of glass 0.8, switched to glass 0.3 when its group is closed, "
+    "uniform sky",
+    "a fine quadrature of L T(theta) cos^2(theta) / r^2 over the ceiling, T each state's pane"};
+
+double glassAt(double normal_transmittance, double cos_theta) {
+  Glazing g;
+  g.normal_transmittance = normal_transmittance;
+  g.ior = 1.52;
+  return GlazingTransmittance(g)(cos_theta);
+}
+
+// Illuminance at an upward point of the floor from the whole 4 x 5 ceiling (3 m above the floor)
+// glazed with `normal_transmittance`, under a uniform sky of luminance L.
+double underGlassCeiling(const glm::dvec3& p, double normal_transmittance, double L) {
+  const int n = 400;
+  double e = 0;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      const glm::dvec3 q(4.0 * (i + 0.5) / n, 3, 5.0 * (j + 0.5) / n);
+      const glm::dvec3 d = q - p;
+      const double r2 = glm::dot(d, d), c = d.y / std::sqrt(r2);
+      e += L * glassAt(normal_transmittance, c) * c * c / r2 * (4.0 / n) * (5.0 / n);
+    }
+  }
+  return e;
+}
+
+}  // namespace
+
+TEST_CASE("shades: switched glazing passes its closed pane's light along each direction, in the sets and the solve") {
+  test::SceneBuilder sb;
+  sb.boxInside({0, 0, 0}, {4, 3, 5}, sb.material(glm::dvec3(0)));
+  const int clear = sb.glass(0.8, 1.52), tinted = sb.glass(0.3, 1.52);
+  Scene scene = sb.build();
+  scene.surfaces[1].role = Role::Window;  // the ceiling
+  scene.surfaces[1].material = clear;
+  scene.surfaces[1].shade_group = 0;
+  ShadeGroup group{"tint", 0, 0, true, "test"};
+  group.closed_glazing = tinted;
+  scene.shade_groups.push_back(group);
+  const std::vector<Sensor> sensors{{{2.0, 0.8, 2.5}, {0, 1, 0}}, {{0.7, 0.8, 1.1}, {0, 1, 0}}, {{3.3, 1.9, 4.2}, {0, 1, 0}}};
+  annual::CoefficientRequest q;
+  q.solve = settings(0.25);
+  Progress quiet(true);
+  const auto sets = annual::computeCoefficientSets(scene, sensors, q, quiet);
+  REQUIRE(sets.size() == 2);
+  const auto open = uniformSky(onlySet(sets, false).coefficients);
+  const auto closed = uniformSky(onlySet(sets, true).coefficients);
+  SolveRequest r = settings(0.25);
+  r.daylight.sky = "uniform";
+  r.daylight.sky_given = true;
+  r.daylight.diffuse_horizontal_lux = 10000;
+  r.shade_states = {{"tint", true}};
+  const SolveResult solved = solveScene(scene, r, quiet, sensors);
+  for (size_t s = 0; s < sensors.size(); ++s) {
+    CAPTURE(s);
+    const glm::dvec3 p = sensors[s].position;
+    const std::string point = "point " + std::to_string(s);
+    CHECK_VALIDATION(kSwitchedGlazing, "coefficients, " + point + " open", open[s], underGlassCeiling(p, 0.8, 1), 0.01);
+    CHECK_VALIDATION(kSwitchedGlazing, "coefficients, " + point + " closed", closed[s], underGlassCeiling(p, 0.3, 1),
+                     0.01);
+    CHECK_VALIDATION(kSwitchedGlazing, "solve, " + point + " closed", solved.readings[s].illuminance,
+                     underGlassCeiling(p, 0.3, 10000 / kPiValue), 0.01);
+  }
+}
