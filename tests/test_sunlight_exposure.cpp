@@ -94,3 +94,36 @@ TEST_CASE("sunlight: a building across the street takes the sun away; the minimu
   CHECK(low > high);
   CHECK(high == doctest::Approx(dayAbove(52, 80, 20)).epsilon(0.005));
 }
+
+TEST_CASE("sunlight: each room's windows together: a south room meets a level, a north room of the same model none") {
+  // Two rooms side by side (x 0..4 and 4..8): the first with a south window, the second with a
+  // north one.
+  Scene s = room();
+  for (Surface& surface : s.surfaces) surface.room = "south room";
+  Scene north = room(true);
+  for (Surface& surface : north.surfaces) {
+    for (Triangle& t : surface.triangles) {
+      for (glm::dvec3& p : t.p) p.x += 4;
+    }
+    surface.room = "north room";
+  }
+  s.surfaces.insert(s.surfaces.end(), north.surfaces.begin(), north.surfaces.end());  // the same materials
+  const auto r = annual::sunlightExposure(s, at52North(), 0, 2023, 3, 21, 12);
+  REQUIRE(r.rooms.size() == 2);
+  CHECK(r.rooms[0].room == "south room");
+  CHECK(r.rooms[1].room == "north room");
+  REQUIRE(r.rooms[0].windows.size() == 1);
+  REQUIRE(r.rooms[1].windows.size() == 1);
+  const double south_alone = annual::sunlightExposure(room(), at52North(), 0, 2023, 3, 21, 12).hours;
+  CHECK(south_alone > 4);
+  CHECK(r.rooms[0].hours == doctest::Approx(south_alone));  // the neighbour lies beside it, not in front
+  CHECK(r.rooms[0].level == annual::en17037::Recommendation::High);
+  CHECK(r.rooms[1].hours == 0);
+  CHECK(r.rooms[1].level == annual::en17037::Recommendation::NotMet);
+  CHECK(r.hours == doctest::Approx(r.rooms[0].hours));  // the model together: the union
+  // Without rooms the whole model is one.
+  const auto plain = annual::sunlightExposure(room(), at52North(), 0, 2023, 3, 21, 12);
+  REQUIRE(plain.rooms.size() == 1);
+  CHECK(plain.rooms[0].room.empty());
+  CHECK(plain.rooms[0].hours == plain.hours);
+}

@@ -152,13 +152,29 @@ SunlightExposure sunlightExposure(const Scene& scene, const EpwLocation& locatio
     r.level = en17037::sunlightLevel(r.hours);
     out.windows.push_back(r);
   }
-  out.hours = en17037::sunlightExposureHours(site, year, month, day, [&](const sky::Enu& sun) {
-    const glm::dvec3 d = glm::normalize(orientation.toScene(sun));
-    for (size_t w = 0; w < windows.size(); ++w) {
-      if (tracer.seen(windows[w], points[w], d)) return true;
-    }
-    return false;
-  }, minimum_altitude_deg);
+  // The hours when any of `which` windows sees the sun.
+  auto joined = [&](const std::vector<size_t>& which) {
+    return en17037::sunlightExposureHours(site, year, month, day, [&](const sky::Enu& sun) {
+      const glm::dvec3 d = glm::normalize(orientation.toScene(sun));
+      for (size_t w : which) {
+        if (tracer.seen(windows[w], points[w], d)) return true;
+      }
+      return false;
+    }, minimum_altitude_deg);
+  };
+  std::vector<size_t> all;
+  for (size_t w = 0; w < windows.size(); ++w) {
+    all.push_back(w);
+    const std::string& room = scene.surfaces[windows[w]].room;
+    auto it = std::find_if(out.rooms.begin(), out.rooms.end(), [&](const RoomSunlight& r) { return r.room == room; });
+    if (it == out.rooms.end()) it = out.rooms.insert(out.rooms.end(), RoomSunlight{room, {}, 0, {}});
+    it->windows.push_back(w);
+  }
+  for (RoomSunlight& r : out.rooms) {
+    r.hours = r.windows.size() == 1 ? out.windows[r.windows[0]].hours : joined(r.windows);
+    r.level = en17037::sunlightLevel(r.hours);
+  }
+  out.hours = joined(all);
   out.level = en17037::sunlightLevel(out.hours);
   return out;
 }

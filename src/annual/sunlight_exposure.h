@@ -1,8 +1,8 @@
 #pragma once
 // EN 17037's exposure to sunlight in a model: per window, the hours of a chosen day (1 February to
 // 21 March) during which the sun, above the standard's minimum altitude, is seen from the window's
-// reference point; and for all the windows together (their hours joined, not added where they
-// overlap). docs/standards.md, section 3, says what of the standard's rules is not confirmed.
+// reference point; per room (Surface::room) for its windows together, and for all the windows
+// together (their hours joined, not added where they overlap). docs/standards.md, section 3, says what of the standard's rules is not confirmed.
 #include <string>
 #include <vector>
 
@@ -21,10 +21,21 @@ struct WindowSunlight {
   en17037::Recommendation level = en17037::Recommendation::NotMet;
 };
 
+// A room's windows together (their hours joined).
+struct RoomSunlight {
+  std::string room;            // Surface::room; empty: windows the model puts in no room
+  std::vector<size_t> windows;  // indices into SunlightExposure::windows
+  double hours = 0;
+  en17037::Recommendation level = en17037::Recommendation::NotMet;
+};
+
 struct SunlightExposure {
   int year = 0, month = 3, day = 21;
   double minimum_altitude_deg = 0;
   std::vector<WindowSunlight> windows;
+  // Per room, in the order of their first window; one entry (room "") where the model has no
+  // rooms, the whole model being one room then.
+  std::vector<RoomSunlight> rooms;
   double hours = 0;  // any window
   en17037::Recommendation level = en17037::Recommendation::NotMet;
 };

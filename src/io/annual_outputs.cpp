@@ -157,12 +157,23 @@ nlohmann::ordered_json en17037Json(const annual::AnnualResult& r) {
   }
   char date[16];
   std::snprintf(date, sizeof date, "%04d-%02d-%02d", sun.year, sun.month, sun.day);
+  nlohmann::ordered_json rooms = nlohmann::ordered_json::array();
+  bool named_rooms = false;
+  for (const auto& room : sun.rooms) {
+    named_rooms = named_rooms || !room.room.empty();
+    nlohmann::ordered_json names = nlohmann::ordered_json::array();
+    for (size_t w : room.windows) names.push_back(sun.windows[w].window);
+    rooms.push_back({{"room", room.room}, {"windows", names}, {"hours", room.hours}, {"met", en::levelName(room.level)}});
+  }
   j["sunlight_exposure"] = {{"date", date},
                             {"minimum_altitude_deg", sun.minimum_altitude_deg},
                             {"windows", windows},
+                            {"rooms", rooms},
                             {"hours", sun.hours},
                             {"met", en::levelName(sun.level)},
-                            {"scope", "every window of the model together (one room)"}};
+                            {"scope", named_rooms ? "rooms: each room's windows together (the model's rooms); hours and "
+                                                    "met: every window of the model together"
+                                                  : "every window of the model together (the model names no rooms)"}};
   j["shades"] = "every operable shade open, fixed ones drawn";
   j["not_confirmed"] = e.not_confirmed;
   return j;
@@ -189,6 +200,12 @@ std::vector<std::string> complianceTable(const annual::AnnualRequest& q, const a
   std::snprintf(buf, sizeof buf, "EN 17037 exposure to sunlight, %02d-%02d: %.1f h (%s)", r.sunlight.month,
                 r.sunlight.day, r.sunlight.hours, annual::en17037::levelName(r.sunlight.level));
   lines.push_back(buf);
+  for (const auto& room : r.sunlight.rooms) {
+    if (room.room.empty()) continue;
+    std::snprintf(buf, sizeof buf, "  room %-20s %.1f h (%s)", ("'" + room.room + "':").c_str(), room.hours,
+                  annual::en17037::levelName(room.level));
+    lines.push_back(buf);
+  }
   for (const auto& p : r.en17037.planes) {
     std::snprintf(buf, sizeof buf, "EN 17037 daylight provision, %-15s illuminance method: %s; daylight factor method: %s",
                   p.name.c_str(), annual::en17037::levelName(p.illuminance.highest),

@@ -104,6 +104,7 @@ class HoneybeeReader {
   std::set<std::string> warned_;
   std::map<std::string, size_t> dynamic_;  // group identifier -> index in scene_.dynamic_groups
   size_t air_boundaries_ = 0;
+  std::string room_;  // the room being read: what its surfaces bound
   std::vector<std::string> interior_glass_;  // apertures between rooms made opaque
 };
 
@@ -197,6 +198,7 @@ size_t HoneybeeReader::addSurface(const std::string& name, const std::string& no
   s.role = role;
   s.material = material;
   s.triangles = std::move(triangles);
+  s.room = room_;
   scene_.surfaces.push_back(std::move(s));
   return scene_.surfaces.size() - 1;
 }
@@ -399,8 +401,10 @@ void HoneybeeReader::readRoom(const json& room, const std::string& path) {
   const ModifierSet set = mods_.set(r ? stringOr(*r, "modifier_set", "") : "", at(path, "properties.radiance.modifier_set"));
   const json* faces = member(room, "faces");
   if (!faces || !faces->is_array()) throw InputError(file_, at(path, "faces"), "missing or not an array");
+  room_ = id;
   for (size_t i = 0; i < faces->size(); ++i) readFace((*faces)[i], set, id, at(path, "faces", i));
   readShades(room, &set, path);
+  room_.clear();
 }
 
 void HoneybeeReader::readOrphans() {

@@ -49,6 +49,7 @@ struct Surface {
   int material = -1;  // index into Scene::materials (a default grey one exists for "none")
   std::vector<Triangle> triangles;
   int shade_group = -1;  // a window's shade: index into Scene::shade_groups, -1 for none
+  std::string room;      // the room it bounds, where the model says (a Honeybee room's identifier)
 };
 
 struct Camera {
