@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "annual/annual_glare.h"
 #include "annual/clock_time.h"
 #include "annual/epw.h"
 #include "annual/lm83.h"
@@ -560,4 +561,27 @@ TEST_CASE("lm83: the sets' sum gives the rule each group's closed beam") {
   CHECK(light.choice.share_chosen == doctest::Approx(2.0));
   CHECK(light.chosen[0] == 1200);
   CHECK(light.all_open[0] == 2000);
+}
+
+TEST_CASE("lm83: which sets make the room for a choice of closed groups (fixed group first, operable second)") {
+  // Groups: 0 fixed, 1 operable, 2 operable; ShadeChoice's bit k is the k-th operable group (1, 2).
+  dayflux::Scene scene;
+  scene.shade_groups = {{"fixed", 0.1, 0.5, false, "t"}, {"east", 0.1, 0.5, true, "t"}, {"west", 0.1, 0.5, true, "t"}};
+  const std::vector<int> operable = operableGroups(scene);
+  REQUIRE(operable == std::vector<int>{1, 2});
+  auto set = [](int group, bool closed) {
+    CoefficientSet s;
+    s.group = group;
+    s.closed = closed;
+    return s;
+  };
+  for (uint32_t closed = 0; closed < 4; ++closed) {
+    CAPTURE(closed);
+    CHECK(setInUse(scene, set(-1, false), operable, closed));  // windows without a shade
+    CHECK(setInUse(scene, set(0, true), operable, closed));    // a fixed shade is always drawn
+    CHECK(setInUse(scene, set(1, false), operable, closed) == !(closed & 1u));
+    CHECK(setInUse(scene, set(1, true), operable, closed) == bool(closed & 1u));
+    CHECK(setInUse(scene, set(2, false), operable, closed) == !(closed & 2u));
+    CHECK(setInUse(scene, set(2, true), operable, closed) == bool(closed & 2u));
+  }
 }

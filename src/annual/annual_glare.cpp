@@ -59,7 +59,7 @@ HourGlare GlareYear::evaluate(size_t view, const HourOutside& hour, uint32_t clo
   }
   if (sun_seen) *sun_seen = !disc.empty();
   const glare::GlareResult g = glare::evaluateGlare(image, options_.glare, nullptr, disc);
-  return {float(g.ev), float(g.dgp)};
+  return {float(g.ev), float(g.dgp), g.cls};
 }
 
 void GlareYear::addHour(size_t record, bool occupied, const HourOutside& hour, uint32_t closed) {
@@ -79,7 +79,8 @@ void GlareYear::addDarkHour(size_t record, bool occupied) {
   if (!occupied) return;
   // No light: DGP's constant term, which the low-light correction takes almost to 0.
   const double factor = options_.glare.low_light ? glare::lowLightFactor(0) : 1.0;
-  const HourGlare dark{0.0f, float(glare::dgp(0, {}, options_.glare.constants) * factor)};
+  const double dark_dgp = glare::dgp(0, {}, options_.glare.constants) * factor;
+  const HourGlare dark{0.0f, float(dark_dgp), glare::classify(dark_dgp)};
   for (ViewGlareYear& y : views_) {
     y.occupied[record] = true;
     y.open[record] = y.lm83[record] = dark;
@@ -95,7 +96,7 @@ GlareYearSummary summarize(const std::vector<HourGlare>& hours, const std::vecto
   for (size_t h = 0; h < hours.size(); ++h) {
     if (!occupied[h]) continue;
     usage.push_back(hours[h].dgp);
-    ++s.hours_per_class[size_t(glare::classify(hours[h].dgp))];
+    ++s.hours_per_class[size_t(hours[h].cls)];
   }
   s.en17037 = en17037::glareCriterion(usage);
   return s;

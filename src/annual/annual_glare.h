@@ -29,6 +29,8 @@ struct AnnualGlareOptions {
 struct HourGlare {
   float ev = 0;   // lx
   float dgp = 0;  // with the low-light correction when asked
+  // Of the DGP before it was rounded to float (0.45 as a float lies below 0.45).
+  glare::GlareClass cls = glare::GlareClass::Imperceptible;
 };
 
 // One shade state's year for one view.

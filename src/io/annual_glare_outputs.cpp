@@ -21,7 +21,7 @@ std::string fixed(double v, int decimals) {
   return buf;
 }
 
-const char* className(float dgp) { return glare::glareClassName(glare::classify(dgp)).data(); }
+const char* className(const annual::HourGlare& h) { return glare::glareClassName(h.cls).data(); }
 
 nlohmann::ordered_json summaryJson(const annual::GlareYearSummary& s) {
   nlohmann::ordered_json hours;
@@ -51,8 +51,8 @@ std::string glareCsv(const annual::AnnualRequest& q, const annual::AnnualResult&
       const annual::HourGlare& o = y.open[h];
       const annual::HourGlare& l = y.lm83[h];
       out += csvField(y.view) + "," + std::to_string(rec.month) + "," + std::to_string(rec.day) + "," +
-             std::to_string(rec.hour) + "," + fixed(o.ev, 1) + "," + fixed(o.dgp, 4) + "," + className(o.dgp) + "," +
-             fixed(l.ev, 1) + "," + fixed(l.dgp, 4) + "," + className(l.dgp);
+             std::to_string(rec.hour) + "," + fixed(o.ev, 1) + "," + fixed(o.dgp, 4) + "," + className(o) + "," +
+             fixed(l.ev, 1) + "," + fixed(l.dgp, 4) + "," + className(l);
       if (q.glare.simplified) out += "," + fixed(y.simplified[h], 4);
       out += "\n";
     }

@@ -1,6 +1,7 @@
 // `dayflux annual` from the outside: its files, and its refusals.
 #include <doctest/doctest.h>
 
+#include <array>
 #include <filesystem>
 #include <map>
 #include <sstream>
@@ -235,65 +236,140 @@ TEST_CASE("cli: EN 17037: the daylight-factor method's level follows from annual
   CHECK(april.run.err.find("--sunlight-date") != std::string::npos);
 }
 
-TEST_CASE("cli: annual glare: glare.csv has every occupied hour of each view, summary.json and stdout its levels") {
+TEST_CASE("cli: annual glare: every occupied hour of each view, its Ev the sensor's at the eye, its shades LM-83's") {
+  // A sensor at the first view's eye, facing as it looks: the view's Ev each hour is that
+  // sensor's illuminance (hourly.csv), read by the sensor's own hemicube. The window has an
+  // operable blind: the view's LM-83 columns differ exactly in the hours LM-83 closed it.
   TempDir out("annual-glare");
-  const auto r = runDayflux({"annual", kRoom, "--epw", kEpw, "--grid", "0.8:1.0", "--element-size", "0.5",
-                             "--view", "1.5,1.0,3.0:0,0,1:60", "--view", "1.5,1.0,3.0:0,0,-1:60",
-                             "--glare-fisheye", "64", "--glare-simplified", "--out", out.path().string(), "--quiet"});
+  const auto pts = out.path() / "eye.pts";
+  const auto rules = out.path() / "blind.json";
+  writeFile(pts, "1.5 1.0 3.0 0 0 1\n");
+  writeFile(rules, R"({"rules": [{"object": "window", "shade": {"group": "blind", "transmittance": 0.05, "reflectance": 0.6}}]})");
+  const auto dir = out.path() / "run";
+  const auto r = runDayflux({"annual", kRoom, "--epw", kEpw, "--sensors", pts.string(), "--element-size", "0.5",
+                             "--materials", rules.string(), "--view", "1.5,1.0,3.0:0,0,1:60", "--view",
+                             "1.5,1.0,3.0:0,0,-1:60", "--glare-fisheye", "64", "--glare-simplified", "--hourly",
+                             "--out", dir.string(), "--quiet"});
   CAPTURE(r.err);
   REQUIRE(r.status == 0);
-  std::istringstream csv(readFile(out.path() / "glare.csv"));
+  std::map<std::string, double> sensor_lux;  // "month,day,hour" -> lux at the eye
+  {
+    std::istringstream hourly(readFile(dir / "hourly.csv"));
+    std::string line;
+    std::getline(hourly, line);
+    while (std::getline(hourly, line)) {
+      const auto f = dayflux::test::csvFields(line);
+      REQUIRE(f.size() == 4);
+      sensor_lux[f[0] + "," + f[1] + "," + f[2]] = std::stod(f[3]);
+    }
+  }
+  const auto summary = nlohmann::json::parse(readFile(dir / "summary.json"));
+  std::istringstream csv(readFile(dir / "glare.csv"));
   std::string line;
   std::getline(csv, line);
   CHECK(line == "view,month,day,hour,ev_lux,dgp,class,ev_lux_lm83,dgp_lm83,class_lm83,dgps_simplified");
-  std::map<std::string, int> rows;
-  std::map<std::string, std::map<std::string, int>> classes;
+  std::map<std::string, int> rows, switched;
+  std::map<std::string, std::map<std::string, int>> classes, classes_lm83;
+  std::map<std::string, std::array<int, 3>> above_lm83;
+  bool first = true;
+  int dark = 0, compared = 0;
   while (std::getline(csv, line)) {
     const auto f = dayflux::test::csvFields(line);
     REQUIRE(f.size() == 11);
-    ++rows[f[0]];
-    ++classes[f[0]][f[6]];
-    const double hour = std::stod(f[3]);
+    const std::string& view = f[0];
+    if (first) {
+      CHECK(view == "view 1");
+      CHECK(f[1] + "," + f[2] + "," + f[3] == "1,1,9");  // 08:00-09:00 on 1 January
+      first = false;
+    }
+    ++rows[view];
+    ++classes[view][f[6]];
+    ++classes_lm83[view][f[9]];
+    const double hour = std::stod(f[3]), ev = std::stod(f[4]), dgp = std::stod(f[5]), ev_lm83 = std::stod(f[7]),
+                 dgp_lm83 = std::stod(f[8]);
     CHECK(hour >= 9);  // 08:00-18:00: EPW hours 9 .. 18
     CHECK(hour <= 18);
-    CHECK(f[5] == f[8]);  // no shades: LM-83's hours are the open ones
+    CHECK(dgp_lm83 <= dgp + 1e-4);  // the blind drawn never adds glare here
+    switched[view] += ev_lm83 != ev;
+    const double thresholds[] = {0.45, 0.40, 0.35};
+    for (int l = 0; l < 3; ++l) above_lm83[view][size_t(l)] += dgp_lm83 > thresholds[l];
+    // DGPs, Ev alone, capped like DGP.
+    CHECK(std::abs(std::stod(f[10]) - std::min(1.0, 6.22e-5 * ev + 0.184)) <= 1e-4);
+    if (ev == 0) {
+      ++dark;
+      CHECK(f[5] == "0.0029");  // 0.159 x the low-light factor at 0 lx, 0.017986
+    }
+    if (view == "view 1") {
+      const double e = sensor_lux.at(f[1] + "," + f[2] + "," + f[3]);
+      if (e > 50) {
+        CHECK(ev == doctest::Approx(e).epsilon(0.025));
+        ++compared;
+      }
+    }
   }
+  CHECK(dark > 0);
+  CHECK(compared > 3000);
   CHECK(rows["view 1"] == 3650);
   CHECK(rows["view 2"] == 3650);
-  const auto summary = nlohmann::json::parse(readFile(out.path() / "summary.json"));
   const auto& views = summary["glare"]["views"];
   REQUIRE(views.size() == 2);
   for (const auto& v : views) {
     const std::string name = v["view"];
     CAPTURE(name);
     CHECK(v["occupied_hours"] == 3650);
-    // The summary's tallies are glare.csv's, class by class.
+    // The summary's tallies are glare.csv's, class by class, for both shade states.
     for (const char* c : {"imperceptible", "perceptible", "disturbing", "intolerable"}) {
       CHECK(v["shades_open"]["hours_per_class"][c].get<int>() == classes[name][c]);
+      CHECK(v["shades_lm83"]["hours_per_class"][c].get<int>() == classes_lm83[name][c]);
     }
-    CHECK(!v.contains("shades_lm83"));
+    // EN 17037's shares from the CSV's rounded DGP: within an hour or two of the year's.
+    const char* keys[] = {"0.45", "0.40", "0.35"};
+    for (int l = 0; l < 3; ++l) {
+      const double pct = v["shades_lm83"]["en17037_glare"]["pct_hours_dgp_above"][keys[l]];
+      CHECK(std::abs(pct - 100.0 * above_lm83[name][size_t(l)] / 3650) <= 100.0 * 2 / 3650);
+    }
   }
-  // Facing the window the sun is seen some hours; facing away, never.
+  // Facing the window, every hour the blind was closed changes the view; the sun is seen some
+  // hours. Facing away, never.
+  REQUIRE(summary["lm83"]["groups"].size() == 1);
+  const int closed_hours = summary["lm83"]["groups"][0]["hours_closed"];
+  CHECK(closed_hours > 0);
+  CHECK(switched["view 1"] == closed_hours);
   CHECK(views[0]["sun_in_view_hours"].get<int>() > 0);
   CHECK(views[1]["sun_in_view_hours"].get<int>() == 0);
   CHECK(summary["glare"]["low_light_correction"] == true);
   CHECK(summary["glare"]["fisheye_pixels"] == 64);
   CHECK(r.out.find("EN 17037 glare, view 'view 1':") != std::string::npos);
-  CHECK(std::filesystem::file_size(out.path() / "view-view-1-dgp-year.png") > 100);
+  CHECK(std::filesystem::file_size(dir / "view-view-1-dgp-year.png") > 100);
 }
 
-TEST_CASE("cli: annual glare options are checked") {
-  TempDir out("annual-glare-bad");
+TEST_CASE("cli: annual glare options: the low-light correction off, a source threshold, refusals") {
+  TempDir out("annual-glare-options");
+  const auto dir = out.path() / "run";
+  const auto r = runDayflux({"annual", kRoom, "--epw", kEpw, "--grid", "0.8:1.0", "--element-size", "0.5", "--view",
+                             "1.5,1.0,3.0:0,0,1:60", "--glare-fisheye", "32", "--no-glare-low-light",
+                             "--glare-threshold", "500", "--out", dir.string(), "--quiet"});
+  CAPTURE(r.err);
+  REQUIRE(r.status == 0);
+  const auto summary = nlohmann::json::parse(readFile(dir / "summary.json"));
+  CHECK(summary["glare"]["low_light_correction"] == false);
+  CHECK(summary["glare"]["source_threshold"] == "500 cd/m2");
+  CHECK(summary["glare"]["fisheye_pixels"] == 32);
+  const std::string csv = readFile(dir / "glare.csv");
+  CHECK(csv.find(",0.0,0.1590,imperceptible,") != std::string::npos);  // a dark hour: DGP's constant alone
+  CHECK(csv.find(",0.0,0.0029,") == std::string::npos);
+
+  const auto bad_dir = out.path() / "bad";
   for (const std::vector<std::string>& bad : {std::vector<std::string>{"--glare-fisheye", "8"},
                                               std::vector<std::string>{"--glare-fisheye", "big"},
                                               std::vector<std::string>{"--view", "1,1:0,0,1:60"}}) {
     std::vector<std::string> args{"annual", kRoom, "--epw", kEpw, "--grid", "0.8:1.0"};
     args.insert(args.end(), bad.begin(), bad.end());
-    args.insert(args.end(), {"--out", out.path().string(), "--quiet"});
-    const auto r = runDayflux(args);
-    CAPTURE(r.err);
-    CHECK(r.status == 2);
-    CHECK(r.err.find(bad[0]) != std::string::npos);
-    CHECK(std::filesystem::is_empty(out.path()));
+    args.insert(args.end(), {"--out", bad_dir.string(), "--quiet"});
+    const auto refused = runDayflux(args);
+    CAPTURE(refused.err);
+    CHECK(refused.status == 2);
+    CHECK(refused.err.find(bad[0]) != std::string::npos);
+    CHECK(!std::filesystem::exists(bad_dir));
   }
 }

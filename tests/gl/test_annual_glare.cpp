@@ -14,6 +14,7 @@
 #include "gl_fixture.h"
 #include "io/glare_outputs.h"
 #include "scene_builder.h"
+#include "scene/orientation.h"
 #include "sky/sky_model.h"
 #include "validation_log.h"
 
@@ -42,21 +43,47 @@ annual::CoefficientRequest request(double element_size) {
   return q;
 }
 
-// The whole image's vertical illuminance for an hour of a uniform sky (luminance L) and a ground
-// of luminance `ground`.
-double uniformHourEv(const annual::ViewCoefficients& v, double L, double ground) {
-  const auto model = sky::makeSkyModel("uniform", 0, 0);
-  const std::vector<double> patches(v.columns.patches, L);
+// The whole image's vertical illuminance for an hour of sky `model` scaled by `scale` and a
+// ground of luminance `ground` (no sun).
+double hourEv(const annual::ViewCoefficients& v, const sky::SkyModel& model, double scale, double ground) {
+  std::vector<double> patches(v.columns.patches, 0.0);
   annual::HourOutside hour;
   hour.patch_luminance = &patches;
   hour.ground_luminance = ground;
-  hour.sky = model.get();
-  hour.sky_scale = L / model->relativeLuminance({0, 0, 1});
+  hour.sky = &model;
+  hour.sky_scale = scale;
   glare::FisheyeImage image;
   image.size = v.size;
   image.luminance.assign(size_t(v.size) * size_t(v.size), 0.0f);
   annual::addViewImage(v, hour, image.luminance);
   return glare::verticalIlluminance(image);
+}
+
+// The same for a uniform sky of luminance L.
+double uniformHourEv(const annual::ViewCoefficients& v, double L, double ground) {
+  const auto model = sky::makeSkyModel("uniform", 0, 0);
+  return hourEv(v, *model, L / model->relativeLuminance({0, 0, 1}), ground);
+}
+
+// Ev = integral of L(d) T(theta_w) cos(theta_view) cos(theta_w) / r^2 dA over the part of the
+// z = 5 rectangle x 1..3, y y0..y1 seen from `eye`, by a fine midpoint sum: the sky `luminance`
+// (scene direction -> cd/m2) seen through a pane `t` (cos -> transmittance).
+template <class Luminance, class Pane>
+double throughRectangle(const glm::dvec3& eye, const glm::dvec3& view, double y0, double y1, Luminance luminance,
+                        Pane t) {
+  const int n = 500;
+  double ev = 0;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      const glm::dvec3 p(1 + 2.0 * (i + 0.5) / n, y0 + (y1 - y0) * (j + 0.5) / n, 5);
+      const glm::dvec3 d = p - eye;
+      const double r2 = glm::dot(d, d), r = std::sqrt(r2);
+      const double cos_w = d.z / r, cos_v = glm::dot(d / r, view);
+      if (cos_v <= 0) continue;
+      ev += luminance(d / r) * t(cos_w) * cos_v * cos_w / r2 * (2.0 / n) * ((y1 - y0) / n);
+    }
+  }
+  return ev;
 }
 
 }  // namespace
@@ -114,6 +141,16 @@ TEST_CASE("annual glare: a view through an opening of a black room sees pi L F o
     CHECK_VALIDATION(kOpeningView, label + ", sky alone", uniformHourEv(c.views[i], L, 0),
                      kPiValue * L * test::pointToPolygon(eye, n, upper), 0.01);
   }
+  // A CIE clear sky, its sun (not drawn) to the south-east and 40 degrees up: the sky is brighter
+  // on one side, so a picture mirrored or turned would read another Ev.
+  const auto clear = sky::makeSkyModel("cie-clear", 40 * sky::kDeg, 135 * sky::kDeg);
+  const Orientation north(0);
+  auto sky_at = [&](const glm::dvec3& d) { return 1000 * clear->relativeLuminance(north.toEnu(d)); };
+  for (size_t i = 0; i < c.views.size(); ++i) {
+    const std::string label = i == 0 ? "level view" : "turned view";
+    CHECK_VALIDATION(kOpeningView, label + ", CIE clear sky alone", hourEv(c.views[i], *clear, 1000, 0),
+                     throughRectangle(eye, looks[i].dir, 1.5, 2.1, sky_at, [](double) { return 1.0; }), 0.01);
+  }
 }
 
 TEST_CASE("annual glare: through glazing the sky is seen times the pane's transmittance at each angle") {
@@ -121,12 +158,16 @@ TEST_CASE("annual glare: through glazing the sky is seen times the pane's transm
   // Ev = L * integral of T(theta) cos^2(theta) / r^2 dA over the window's part above the eye,
   // by a fine midpoint sum (the view's axis is the window's normal).
   const Scene scene = blackRoom(true);
-  const glm::dvec3 eye(2, 1.5, 2.5);
+  // From the room's middle, and 0.3 m from the pane, where the glass is seen up to 73 degrees off
+  // its normal and T(theta) falls well below T(0).
+  const glm::dvec3 eyes[] = {{2, 1.5, 2.5}, {2, 1.5, 4.7}};
   annual::CoefficientRequest q = request(0.5);
-  ViewCamera v;
-  v.position = eye;
-  v.direction = {0, 0, 1};
-  q.views = {v};
+  for (const glm::dvec3& eye : eyes) {
+    ViewCamera v;
+    v.position = eye;
+    v.direction = {0, 0, 1};
+    q.views.push_back(v);
+  }
   Progress quiet(true);
   const annual::Coefficients c = annual::computeCoefficients(scene, {{{2, 0.8, 2.5}, {0, 1, 0}}}, q, quiet);
   Glazing pane;
@@ -134,30 +175,25 @@ TEST_CASE("annual glare: through glazing the sky is seen times the pane's transm
   pane.ior = 1.52;
   const GlazingTransmittance t(pane);
   const double L = 1000;
-  const int n = 600;
-  double ev = 0;
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) {
-      const glm::dvec3 p(1 + 2.0 * (i + 0.5) / n, 1.5 + 0.6 * (j + 0.5) / n, 5);
-      const glm::dvec3 d = p - eye;
-      const double r2 = glm::dot(d, d), cos_t = d.z / std::sqrt(r2);
-      ev += L * t(cos_t) * cos_t * cos_t / r2 * (2.0 / n) * (0.6 / n);
-    }
+  for (size_t i = 0; i < 2; ++i) {
+    const double ev = throughRectangle(eyes[i], {0, 0, 1}, 1.5, 2.1, [&](const glm::dvec3&) { return L; }, t);
+    CHECK_VALIDATION(kOpeningView, std::string("level view through glass 0.8, sky alone, ") + (i ? "0.3 m" : "2.5 m") +
+                                       " from the pane",
+                     uniformHourEv(c.views[i], L, 0), ev, 0.01);
   }
-  CHECK_VALIDATION(kOpeningView, "level view through glass 0.8, sky alone", uniformHourEv(c.views[0], L, 0), ev, 0.01);
 }
 
 namespace {
 
 // The south room of the fisheye test (window glass 0.8 in the z = 4 wall, a blind of tau 0.05 and
 // rho 0.6 over it) under a clear sky with the sun 30 degrees up in the south.
-Scene sunnyRoom() {
+Scene sunnyRoom(double glass = 0.8) {
   test::SceneBuilder sb;
   const int grey = sb.material(glm::dvec3(0.5));
   sb.boxInside({0, 0, 0}, {3, 2.5, 4}, grey);
   sb.scene().surfaces.erase(sb.scene().surfaces.begin() + 5);
   sb.rectangleWithHole({0, 0, 4}, {0, 2.5, 0}, {3, 0, 0}, 0.36, 0.84, 0.25, 0.75, grey);
-  sb.rectangle({0.75, 0.9, 4}, {0, 1.2, 0}, {1.5, 0, 0}, sb.glass(0.8), Role::Window, "window");
+  sb.rectangle({0.75, 0.9, 4}, {0, 1.2, 0}, {1.5, 0, 0}, sb.glass(glass), Role::Window, "window");
   Scene scene = sb.build();
   scene.surfaces.back().shade_group = 0;
   scene.shade_groups.push_back({"blind", 0.05, 0.6, true, "test"});
@@ -178,6 +214,26 @@ std::array<double, 4> halfFluxes(const glare::FisheyeImage& image) {
     }
   }
   return out;
+}
+
+// The hour of a solve's sky and sun, for the coefficients `c`.
+struct SolvedHour {
+  std::vector<double> patches;
+  annual::HourOutside hour;
+};
+SolvedHour hourOf(const SolveResult& solved, const annual::Coefficients& c) {
+  const sky::DaylightConditions& day = solved.daylight;
+  SolvedHour h;
+  h.patches = annual::patchLuminances(day.sky->model(), sky::horizontalIntegral(day.sky->model()),
+                                      day.sky->diffuseHorizontal(), c.patches);
+  h.hour.ground_luminance = day.ground_luminance;
+  h.hour.direct_normal = day.sun.direct_normal;
+  h.hour.sun_index = 0;
+  h.hour.sun = day.sun.direction();
+  h.hour.sun_bins = annual::sunBinWeights(c.sun_bins, h.hour.sun);
+  h.hour.sky = &day.sky->model();
+  h.hour.sky_scale = day.sky->scale();
+  return h;
 }
 
 SolveRequest sunnySolve(bool closed) {
@@ -226,17 +282,9 @@ TEST_CASE("annual glare: the hour's DGP agrees with the solve's fisheye; the sun
   const auto sets = annual::computeCoefficientSets(scene, {{{1.5, 0.8, 2}, {0, 1, 0}}}, q, quiet);
   REQUIRE(sets.size() == 2);  // the blind open, closed
   const annual::Coefficients& c = sets[0].coefficients;
-  const std::vector<double> patches = annual::patchLuminances(day.sky->model(), sky::horizontalIntegral(day.sky->model()),
-                                                              day.sky->diffuseHorizontal(), c.patches);
-  annual::HourOutside hour;
-  hour.patch_luminance = &patches;
-  hour.ground_luminance = day.ground_luminance;
-  hour.direct_normal = day.sun.direct_normal;
-  hour.sun_index = 0;
-  hour.sun = sun;
-  hour.sun_bins = annual::sunBinWeights(c.sun_bins, sun);
-  hour.sky = &day.sky->model();
-  hour.sky_scale = day.sky->scale();
+  SolvedHour solved_hour = hourOf(open, c);
+  annual::HourOutside& hour = solved_hour.hour;
+  hour.patch_luminance = &solved_hour.patches;
   annual::AnnualGlareOptions options;
   options.glare.low_light = false;  // as the solve's default
   annual::GlareYear year(scene, sets, options, 1);
@@ -247,15 +295,15 @@ TEST_CASE("annual glare: the hour's DGP agrees with the solve's fisheye; the sun
   const annual::HourGlare& a_closed = result[0].lm83[0];
   CHECK(result[0].sun_in_view_hours == 1);
 
-  CHECK_VALIDATION(kSolveAgreement, "Ev, blind open", a_open.ev, open_ref.ev, 0.03);
-  CHECK_VALIDATION(kSolveAgreement, "Ev, blind closed", a_closed.ev, closed_ref.ev, 0.03);
+  CHECK_VALIDATION(kSolveAgreement, "Ev, blind open", a_open.ev, open_ref.ev, 0.01);
+  CHECK_VALIDATION(kSolveAgreement, "Ev, blind closed", a_closed.ev, closed_ref.ev, 0.01);
   CHECK_VALIDATION_ABS(kSolveAgreement, "DGP, blind open", a_open.dgp, open_ref.dgp, 0.02);
   CHECK_VALIDATION_ABS(kSolveAgreement, "DGP, blind closed", a_closed.dgp, closed_ref.dgp, 0.02);
   const annual::HourGlare& a_floor = result[1].open[0];
   CHECK(result[1].sun_in_view_hours == 0);
   CHECK(floor_ref.dgp > 0.25);  // the patch is a source: the comparison is not at DGP's floor or cap
   CHECK(floor_ref.dgp < 0.9);
-  CHECK_VALIDATION(kSolveAgreement, "Ev, the sunlit floor", a_floor.ev, floor_ref.ev, 0.03);
+  CHECK_VALIDATION(kSolveAgreement, "Ev, the sunlit floor", a_floor.ev, floor_ref.ev, 0.01);
   CHECK_VALIDATION_ABS(kSolveAgreement, "DGP, the sunlit floor", a_floor.dgp, floor_ref.dgp, 0.02);
   // The picture the right way round: the light in each half (left, right, upper, lower) of the
   // annual fisheye against the solve's, which the renderer drew.
@@ -288,4 +336,51 @@ TEST_CASE("annual glare: the hour's DGP agrees with the solve's fisheye; the sun
   const double through = GlazingTransmittance(pane)(std::cos(30 * sky::kDeg));
   CHECK(sets[0].coefficients.views[0].sun_through[0] == doctest::Approx(through).epsilon(1e-4));
   CHECK(sets[1].coefficients.views[0].sun_through[0] == 0);  // behind the closed blind
+}
+
+TEST_CASE("annual glare: the sun's disc through dim glass, off the line of sight above and below, as the solve's fisheye judges it") {
+  // Glass 0.05: the sun seen through it gives DGP well short of the cap, so the disc's luminance,
+  // solid angle and position index all show in DGP. One view, turned left, has the sun up and to
+  // the right of its line of sight; the other, turned right, looks up past it (the sun below the
+  // line, to the left).
+  const Scene scene = sunnyRoom(0.05);
+  ViewCamera above, below;
+  above.name = "the sun above the line of sight";
+  above.position = below.position = {1.5, 0.6, 2.5};
+  above.direction = glm::normalize(glm::dvec3(0.5, 0.05, 1));
+  below.name = "the sun below the line of sight";
+  below.direction = glm::normalize(glm::dvec3(-0.3, 0.9, 1));
+  Progress quiet(true);
+  const SolveResult solved = solveScene(scene, sunnySolve(false), quiet);
+  const auto refs = evaluateViewGlare(sunnySolve(false), solved, {above, below}, GlareSettings{});
+  annual::CoefficientRequest q = request(0.25);
+  q.sun_directions = {solved.daylight.sun.direction()};
+  q.views = {above, below};
+  const auto sets = annual::computeCoefficientSets(scene, {{{1.5, 0.8, 2}, {0, 1, 0}}}, q, quiet);
+  SolvedHour h = hourOf(solved, sets[0].coefficients);
+  h.hour.patch_luminance = &h.patches;
+  annual::AnnualGlareOptions options;
+  options.glare.low_light = false;
+  annual::GlareYear year(scene, sets, options, 1);
+  year.addHour(0, true, h.hour, 0u);
+  const auto result = year.result();
+  REQUIRE(result.size() == 2);
+  for (size_t v = 0; v < 2; ++v) {
+    CAPTURE(v);
+    REQUIRE(refs[v].sun_in_view);
+    CHECK(result[v].sun_in_view_hours == 1);
+    const glare::GlareResult& ref = refs[v].result;
+    CHECK(ref.dgp > 0.3);  // the comparison is away from DGP's cap and floor
+    CHECK(ref.dgp < 0.95);
+    const std::string label = v == 0 ? "dim glass, the sun above the line of sight" : "dim glass, the sun below it";
+    CHECK_VALIDATION(kSolveAgreement, "Ev, " + label, result[v].open[0].ev, ref.ev, 0.01);
+    CHECK_VALIDATION_ABS(kSolveAgreement, "DGP, " + label, result[v].open[0].dgp, ref.dgp, 0.02);
+  }
+  // Above the line Guth's index applies, below it Iwata's: the sun's source knows which it is.
+  const glm::vec3 sun_above = sets[0].coefficients.views[0].sun_in_view[0];
+  const glm::vec3 sun_below = sets[0].coefficients.views[1].sun_in_view[0];
+  CHECK(sun_above.y > 0);
+  CHECK(sun_above.x > 0);  // to the right
+  CHECK(sun_below.y < 0);
+  CHECK(sun_below.x < 0);
 }

@@ -376,11 +376,23 @@ TEST_CASE("shades: switched glazing passes its closed pane's light along each di
   const std::vector<Sensor> sensors{{{2.0, 0.8, 2.5}, {0, 1, 0}}, {{0.7, 0.8, 1.1}, {0, 1, 0}}, {{3.3, 1.9, 4.2}, {0, 1, 0}}};
   annual::CoefficientRequest q;
   q.solve = settings(0.25);
+  // A view up at the ceiling with the sun 70 degrees up in it: the beam reaches the eye through
+  // either pane, at each pane's transmittance.
+  const sky::Enu sun = sky::enuFromAltAz(70 * sky::kDeg, 160 * sky::kDeg);
+  q.sun_directions = {sun};
+  ViewCamera up;
+  up.position = {2, 1.2, 2.5};
+  up.direction = {0, 1, 0};
+  up.up = {0, 0, -1};
+  q.views = {up};
   Progress quiet(true);
   const auto sets = annual::computeCoefficientSets(scene, sensors, q, quiet);
   REQUIRE(sets.size() == 2);
   const auto open = uniformSky(onlySet(sets, false).coefficients);
   const auto closed = uniformSky(onlySet(sets, true).coefficients);
+  const double cos_sun = std::sin(70 * sky::kDeg);  // to the ceiling's normal
+  CHECK(onlySet(sets, false).coefficients.views[0].sun_through[0] == doctest::Approx(glassAt(0.8, cos_sun)).epsilon(1e-4));
+  CHECK(onlySet(sets, true).coefficients.views[0].sun_through[0] == doctest::Approx(glassAt(0.3, cos_sun)).epsilon(1e-4));
   SolveRequest r = settings(0.25);
   r.daylight.sky = "uniform";
   r.daylight.sky_given = true;
