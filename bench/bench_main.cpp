@@ -9,13 +9,19 @@
 //       full solves of a scene, stage by stage: median, minimum and maximum of N runs (3)
 //   dayflux_bench annual SCENE --epw FILE [--repeat N] [dayflux annual options]
 //       a year of hours: daylight coefficients (by stage) and the hourly evaluation, N runs
+//   dayflux_bench scaling SCENE [--epw FILE] [--elements 10000,20000,...] [dayflux options]
+//       the scene meshed to each element count (by --element-size), solved (and, with --epw, run
+//       for a year), each run in a process of its own so that its peak memory is its own
 //
 // Prints a table with the element counts and the peak resident memory. Every time is a median:
 // of --count hemicubes (each from another element) in the hemicube mode, of --repeat N runs
 // (default 3) in the others.
 #include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <functional>
 #include <map>
 #include <cmath>
 #include <cstdio>
@@ -27,6 +33,7 @@
 #include "annual/annual_run.h"
 #include "cmd/options.h"
 #include "core/error.h"
+#include "daylight/model_input.h"
 #include "daylight/pipeline.h"
 #include "radiosity/solver.h"
 #include "scene/mesh.h"
@@ -313,6 +320,100 @@ int benchAnnual(int argc, char** argv) {
   return 0;
 }
 
+// `--elements a,b,c` for the scaling mode: removed from the arguments passed on.
+std::vector<size_t> takeElements(int& argc, char** argv) {
+  std::vector<size_t> out{10000, 20000, 50000, 100000, 200000};
+  for (int i = 2; i + 1 < argc; ++i) {
+    if (std::string(argv[i]) != "--elements") continue;
+    out.clear();
+    for (const auto& e : split(argv[i + 1])) out.push_back(size_t(std::max(1L, std::atol(e.c_str()))));
+    for (int k = i; k + 2 < argc; ++k) argv[k] = argv[k + 2];
+    argc -= 2;
+    break;
+  }
+  return out;
+}
+
+std::string stagesLine(const std::vector<StageTime>& stages, const char* prefix = "") {
+  std::string line;
+  char buf[96];
+  for (const auto& t : stages) {
+    std::snprintf(buf, sizeof buf, "%s%s%s %.2f", line.empty() ? "" : ", ", prefix, t.name.c_str(), t.seconds);
+    line += buf;
+  }
+  return line;
+}
+
+// Runs `work` in a child process (its own GL context, its own peak memory) and prints its line
+// with that peak: the child writes the line to a pipe, the parent reads the child's usage.
+void inChild(const std::function<std::string()>& work) {
+  int fds[2];
+  if (pipe(fds) != 0) throw InternalError("dayflux_bench: pipe failed");
+  std::fflush(stdout);
+  const pid_t pid = fork();
+  if (pid < 0) throw InternalError("dayflux_bench: fork failed");
+  if (pid == 0) {
+    close(fds[0]);
+    std::string line;
+    int status = 0;
+    try {
+      line = work();
+    } catch (const std::exception& e) {
+      line = std::string("failed: ") + e.what();
+      status = 1;
+    }
+    const ssize_t written = write(fds[1], line.data(), line.size());
+    _exit(written == ssize_t(line.size()) ? status : 1);
+  }
+  close(fds[1]);
+  std::string line;
+  char buf[4096];
+  for (ssize_t n; (n = read(fds[0], buf, sizeof buf)) > 0;) line.append(buf, size_t(n));
+  close(fds[0]);
+  int status = 0;
+  struct rusage u {};
+  wait4(pid, &status, 0, &u);
+  std::printf("%s  peak %.0f MiB%s\n", line.c_str(), double(u.ru_maxrss) / 1024.0,
+              WIFEXITED(status) && WEXITSTATUS(status) == 0 ? "" : "  (FAILED)");
+  std::fflush(stdout);
+}
+
+int benchScaling(int argc, char** argv) {
+  const std::vector<size_t> targets = takeElements(argc, argv);
+  bool annual_run = false;
+  for (int i = 2; i < argc; ++i) annual_run = annual_run || std::string(argv[i]) == "--epw";
+  const auto solve = parseCommand(annual_run ? "annual" : "solve", argc, argv, "/tmp/dayflux-bench-scaling");
+  const SolveRequest base = annual_run ? solve.annual.request.solve : solve.solve.request;
+  const Scene scene = loadModelForRun(base);
+  std::printf("scaling: scene %s%s\n", base.scene_path.c_str(), annual_run ? ", solve and annual" : ", solve");
+  for (size_t target : targets) {
+    const double size = sizeFor(scene, target);
+    inChild([&] {
+      SolveRequest q = base;
+      q.mesh.element_size = size;
+      if (annual_run) q.daylight = sky::DaylightSpec{};  // the point solve under the default sky
+      Progress quiet(true);
+      const SolveResult r = runSolve(q, quiet);
+      char head[160];
+      std::snprintf(head, sizeof head, "%7zu elements (size %.3f m) solve  %7.2f s: ", r.mesh.elements.size(), size,
+                    r.total_seconds);
+      return std::string(head) + stagesLine(r.timings);
+    });
+    if (!annual_run) continue;
+    inChild([&] {
+      annual::AnnualRequest q = solve.annual.request;
+      q.solve.mesh.element_size = size;
+      Progress quiet(true);
+      const annual::AnnualResult r = annual::runAnnual(q, quiet);
+      char head[200];
+      std::snprintf(head, sizeof head, "%7zu elements (size %.3f m) annual %7.2f s (coefficients %.2f, hours %.2f): ",
+                    r.coefficients.elements, size, r.total_seconds, r.coefficient_seconds, r.hourly_seconds);
+      return std::string(head) + stagesLine(r.coefficients.timings);
+    });
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -322,7 +423,9 @@ int main(int argc, char** argv) {
     if (what == "solve") return benchSolve(parse(argc, argv, 2));
     if (what == "pipeline" && argc > 2) return benchPipeline(argc, argv);
     if (what == "annual" && argc > 2) return benchAnnual(argc, argv);
-    std::fprintf(stderr, "usage: dayflux_bench hemicubes|solve [options] | pipeline SCENE [options] | annual SCENE --epw FILE [options]\n");
+    if (what == "scaling" && argc > 2) return benchScaling(argc, argv);
+    std::fprintf(stderr, "usage: dayflux_bench hemicubes|solve [options] | pipeline SCENE [options] | annual SCENE --epw FILE "
+                         "[options] | scaling SCENE [--epw FILE] [--elements N,...] [options]\n");
     return 2;
   } catch (const InputError& e) {
     std::fprintf(stderr, "dayflux_bench: %s\n", e.what());

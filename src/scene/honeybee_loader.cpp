@@ -237,9 +237,9 @@ void HoneybeeReader::noteDynamic(const json& object, size_t surface, bool double
 }
 
 // An aperture group with glazed states becomes an operable group of switched glazing (scene.h's
-// ShadeGroup): its first state is the windows' open state and its second their closed one, as
-// honeybee's LM-83 recipe reads a group's default and shaded states. What the operable group
-// cannot carry is said: further states, state geometry (an awning), states that are not glass.
+// ShadeGroup): its first state is the windows' open state and its second their closed one (our
+// reading: Pollination's LEED recipe adds a blind state of its own instead). What the operable
+// group cannot carry is said: further states, state geometry (an awning), states not glass.
 void HoneybeeReader::operateApertureGroups() {
   for (const DynamicGroup& group : scene_.dynamic_groups) {
     const bool apertures = !group.surfaces.empty() &&
