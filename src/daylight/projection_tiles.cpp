@@ -79,6 +79,25 @@ FullLightCount::FullLightCount(const ProjectionPlane& plane,
       inner_(outlines_.size(), 0),
       lit_inner_(outlines_.size(), 0),
       dark_(outlines_.size(), 0) {
+  edges_.resize(outlines_.size());
+  for (size_t r = 0; r < outlines_.size(); ++r) {
+    const auto& o = outlines_[r];
+    // The winding, from the signed area: the inward side of each edge is to its left when the
+    // outline runs counter-clockwise.
+    double area = 0;
+    for (size_t e = 0; e < o.size(); ++e) {
+      const glm::dvec2 &a = o[e], &b = o[(e + 1) % o.size()];
+      area += a.x * b.y - a.y * b.x;
+    }
+    const double sign = area > 0 ? 1.0 : -1.0;
+    for (size_t e = 0; e < o.size(); ++e) {
+      const glm::dvec2 d = o[(e + 1) % o.size()] - o[e];
+      const double len = glm::length(d);
+      if (len <= 0) continue;
+      const glm::dvec2 n = sign * glm::dvec2(-d.y, d.x) / len;
+      edges_[r].push_back({n, glm::dot(n, o[e])});
+    }
+  }
   // How many cell centres lie inside each outline: a scan over the rows it spans.
   const double c = plane.cellSize(), m = kInnerMargin * c;
   for (size_t r = 0; r < outlines_.size(); ++r) {
@@ -110,19 +129,12 @@ FullLightCount::FullLightCount(const ProjectionPlane& plane,
 }
 
 bool FullLightCount::inside(size_t r, const glm::dvec2& q) const {
-  // Inside a convex outline by the margin: on the same side of every edge, that far in.
-  const auto& o = outlines_[r];
+  // Inside a convex outline by the margin: that far inside every edge.
   const double m = kInnerMargin * plane_.cellSize();
-  double sign = 0;
-  for (size_t e = 0; e < o.size(); ++e) {
-    const glm::dvec2 d = o[(e + 1) % o.size()] - o[e];
-    const double len = glm::length(d);
-    if (len <= 0) continue;
-    const double side = (d.x * (q.y - o[e].y) - d.y * (q.x - o[e].x)) / len;
-    if (sign == 0) sign = side > 0 ? 1 : -1;
-    if (side * sign < m) return false;
+  for (const Edge& e : edges_[r]) {
+    if (glm::dot(e.n, q) - e.offset < m) return false;
   }
-  return true;
+  return !edges_[r].empty();
 }
 
 void FullLightCount::seen(size_t r, int tile, int cell, bool lit) {

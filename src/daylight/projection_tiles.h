@@ -62,8 +62,15 @@ class FullLightCount {
 
  private:
   bool inside(size_t r, const glm::dvec2& q) const;
+  // Per receiver, its edges as inward unit normals and offsets (n . q - offset is the distance
+  // inside that edge): the test runs for every cell read, so the square roots are taken once.
+  struct Edge {
+    glm::dvec2 n{0};
+    double offset = 0;
+  };
   const ProjectionPlane& plane_;
   std::vector<std::vector<glm::dvec2>> outlines_;
+  std::vector<std::vector<Edge>> edges_;
   std::vector<uint32_t> inner_, lit_inner_;
   std::vector<uint8_t> dark_;
 };
