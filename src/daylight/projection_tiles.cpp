@@ -121,9 +121,17 @@ FullLightCount::FullLightCount(const ProjectionPlane& plane,
         u_hi = std::max(u_hi, u);
       }
       if (u_lo > u_hi) continue;
-      for (long j = long(std::ceil((u_lo + m - u0) / c - 0.5)); u0 + (j + 0.5) * c < u_hi - m; ++j) {
-        if (inside(r, {u0 + (j + 0.5) * c, v})) ++inner_[r];
-      }
+      // The outline is convex (an element's parallelogram or triangle, projected), so the cells
+      // of the row inside it by the margin are one run: found from both ends, not cell by cell.
+      auto before_end = [&](long j) { return u0 + (j + 0.5) * c < u_hi - m; };
+      const long first_candidate = long(std::ceil((u_lo + m - u0) / c - 0.5));
+      long first = first_candidate, last = long(std::ceil((u_hi - m - u0) / c - 0.5)) - 1;
+      while (before_end(last + 1)) ++last;  // the scan's own end test decides, not the estimate
+      while (last >= first_candidate && !before_end(last)) --last;
+      auto in = [&](long j) { return inside(r, {u0 + (j + 0.5) * c, v}); };
+      while (first <= last && !in(first)) ++first;
+      while (last >= first && !in(last)) --last;
+      if (first <= last) inner_[r] += uint32_t(last - first + 1);
     }
   }
 }
