@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <memory>
 #include <numeric>
+#include <tuple>
 #include <unordered_map>
 
 #include "core/error.h"
@@ -119,6 +121,34 @@ std::vector<sky::Enu> sunBins(const std::vector<sky::Enu>& suns, int subdivision
   return bins;
 }
 
+
+// The outside column (sky patch, or the ground below the horizon) along each cell of a
+// hemicube, per frame: every element of a planar window, and every sensor facing the same way,
+// looks out along the same cell directions, so each frame's table is made once.
+class CellColumns {
+ public:
+  CellColumns(const std::vector<sky::SkyPatch>& patches, int ground, const Orientation& orientation)
+      : patches_(patches), ground_(ground), orientation_(orientation) {}
+  int at(const glm::dvec3& world_direction) const {
+    const sky::Enu d = orientation_.toEnu(world_direction);
+    return d.z >= 0 ? sky::patchContaining(patches_, d) : ground_;
+  }
+  const std::vector<int>& table(const Frame& f, const HemicubeLayout& layout) {
+    const auto key = std::make_tuple(f.n.x, f.n.y, f.n.z, f.t1.x, f.t1.y, f.t1.z, layout.resolution());
+    auto found = cache_.find(key);
+    if (found != cache_.end()) return found->second;
+    std::vector<int>& t = cache_[key];
+    t.resize(layout.cellCount());
+    for (size_t c = 0; c < t.size(); ++c) t[c] = at(f.toWorld(layout.localDirection(c)));
+    return t;
+  }
+
+ private:
+  const std::vector<sky::SkyPatch>& patches_;
+  int ground_;
+  const Orientation& orientation_;
+  std::map<std::tuple<double, double, double, double, double, double, int>, std::vector<int>> cache_;
+};
 
 }  // namespace
 
@@ -330,6 +360,7 @@ Coefficients computeCoefficients(const Scene& scene_in, const std::vector<Sensor
   const RoleMask interior_role = roleBit(Role::Interior);
   const DrawSet interior_draw{roleBit(Role::Interior) | transition_roles, roleBit(Role::Exterior)};
   std::vector<float> direct_in(mesh.elements.size() * S, 0.0f);  // element x source, lm
+  CellColumns cell_columns(out.patches, int(col_ground), orientation);
   {
     const int out_res = solve.window_hemicube > 0 ? solve.window_hemicube : solve.solver.hemicube;
     const HemicubeLayout out_layout(out_res), in_layout(solve.solver.hemicube);
@@ -357,11 +388,11 @@ Coefficients computeCoefficients(const Scene& scene_in, const std::vector<Sensor
       const Frame in = Frame::fromNormal(w.normal), outf = outwardFrame(in);
       const glm::dvec3 eye_out = w.centroid + items.eyeOffset() * outf.n;
       items.renderHemicube(out_layout, eye_out, outf, out_draw, ids_out);
+      const std::vector<int>& sky_of_cell = cell_columns.table(outf, out_layout);
       for (size_t c = 0; c < ids_out.size(); ++c) {
         const uint32_t id = ids_out[c];
         if (id == 0) {
-          const sky::Enu d = orientation.toEnu(outf.toWorld(out_layout.localDirection(c)));
-          source[c] = d.z >= 0 ? sky::patchContaining(out.patches, d) : int(col_ground);
+          source[c] = sky_of_cell[c];
         } else if (items.isElement(id)) {
           const Element& k = mesh.elements[id - 1];
           source[c] = glm::dot(k.normal, eye_out - k.centroid) > 0 ? extSource(id - 1) : -1;
@@ -559,11 +590,10 @@ Coefficients computeCoefficients(const Scene& scene_in, const std::vector<Sensor
       // The source seen along world direction d past the transitions (`id_beyond`; or,
       // outdoors, directly): the sky patch, the ground or an exterior patch; -1 for nothing that
       // carries daylight.
-      auto outsideSource = [&](const glm::dvec3& d, uint32_t id_beyond) -> int {
-        if (id_beyond == 0) {
-          const sky::Enu enu = orientation.toEnu(d);
-          return enu.z >= 0 ? sky::patchContaining(out.patches, enu) : int(col_ground);
-        }
+      // `cell`: the coarse cell d runs through (its column from the frame's table), or -1.
+      const std::vector<int>& sky_of_cell = cell_columns.table(frame, layout);
+      auto outsideSource = [&](const glm::dvec3& d, uint32_t id_beyond, int cell) -> int {
+        if (id_beyond == 0) return cell >= 0 ? sky_of_cell[size_t(cell)] : cell_columns.at(d);
         if (!items.isElement(id_beyond)) return -1;
         const Element& k = mesh.elements[id_beyond - 1];
         if (k.role != Role::Exterior || glm::dot(k.normal, sensor.position - k.centroid) <= 0) return -1;
@@ -571,16 +601,16 @@ Coefficients computeCoefficients(const Scene& scene_in, const std::vector<Sensor
       };
       // Per cell (item `id` seen along d, `id_beyond` past it): the source and the weight
       // (pi x transmittance) a unit of its luminance gives.
-      auto cellSource = [&](uint32_t id, const glm::dvec3& d, uint32_t id_beyond, double& weight) -> int {
+      auto cellSource = [&](uint32_t id, const glm::dvec3& d, uint32_t id_beyond, int cell, double& weight) -> int {
         if (id == 0) {
           weight = kPiValue;
-          return outdoors && request.outdoor_view ? outsideSource(d, 0) : -1;
+          return outdoors && request.outdoor_view ? outsideSource(d, 0, cell) : -1;
         }
         if (!items.isElement(id)) return -1;
         const Element& k = mesh.elements[id - 1];
         if (isTransition(k.role)) {
           weight = kPiValue * photopic(optics.transmittance(k, std::abs(glm::dot(d, k.normal))));
-          return outsideSource(d, id_beyond);
+          return outsideSource(d, id_beyond, cell);
         }
         if (k.role == Role::Exterior && outdoors && request.outdoor_view) {
           weight = kPiValue;
@@ -608,12 +638,12 @@ Coefficients computeCoefficients(const Scene& scene_in, const std::vector<Sensor
         } else {
           double weight = 0;
           const size_t c = size_t(s.ray_cell);
-          const int src = cellSource(ids[c], frame.toWorld(layout.localDirection(c)), beyondOf(c), weight);
+          const int src = cellSource(ids[c], frame.toWorld(layout.localDirection(c)), beyondOf(c), int(c), weight);
           if (src >= 0) e[size_t(src)] += weight * s.scalar;
         }
       }
       // What each cell (or, where refined, each fine cell) shows, times its element's factor.
-      auto addCell = [&](uint32_t id, const glm::dvec3& d, uint32_t id_beyond, double dff) {
+      auto addCell = [&](uint32_t id, const glm::dvec3& d, uint32_t id_beyond, int cell, double dff) {
         double f = 1;
         if (id != 0) {
           if (!items.isElement(id) || factor[id - 1] < 0) return;
@@ -622,15 +652,15 @@ Coefficients computeCoefficients(const Scene& scene_in, const std::vector<Sensor
           return;
         }
         double weight = 0;
-        const int src = cellSource(id, d, id_beyond, weight);
+        const int src = cellSource(id, d, id_beyond, cell, weight);
         if (src >= 0) e[size_t(src)] += weight * dff * f;
       };
       for (size_t c = 0; c < ids.size(); ++c) {
         if (fine.refined(uint32_t(c))) continue;
-        addCell(ids[c], frame.toWorld(layout.localDirection(c)), beyondOf(c), layout.deltaFormFactor(c));
+        addCell(ids[c], frame.toWorld(layout.localDirection(c)), beyondOf(c), int(c), layout.deltaFormFactor(c));
       }
       for (size_t q = 0; q < fine.ids.size(); ++q) {
-        addCell(fine.ids[q], frame.toWorld(fine.dir[q]), fine_beyond[fine.pixel[q]], fine.dff[q]);
+        addCell(fine.ids[q], frame.toWorld(fine.dir[q]), fine_beyond[fine.pixel[q]], -1, fine.dff[q]);
       }
       for (uint32_t j : marked) factor[j] = -1;
       // Resolve the exterior's patches into the outside columns.
