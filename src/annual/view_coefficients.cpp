@@ -70,8 +70,8 @@ class SurfaceRows {
   std::vector<float> rows_;  // surfaces x columns, while they are being found
 };
 
-// What the eye sees along world direction d in hemicube cell c: a surface row or a sky
-// direction, and the transmittance in front of it; false for nothing that carries daylight.
+// What a sample of the eye's view shows: a surface row, or the sky itself, and the transmittance
+// in front of it.
 struct Seen {
   bool sky = false;
   uint32_t row = 0;
@@ -81,7 +81,7 @@ struct Seen {
 class EyeView {
  public:
   EyeView(const ViewSources& s, const glm::dvec3& eye, const Frame& frame, int resolution)
-      : s_(s), eye_(eye), frame_(frame), layout_(resolution) {
+      : s_(s), frame_(frame), layout_(resolution) {
     s.items.renderHemicube(layout_, eye, frame, sensorDrawSet(), ids_);
     const DrawSet beyond_draw{roleBit(Role::Exterior), roleBit(Role::Interior)};
     s.items.renderHemicube(layout_, eye, frame, beyond_draw, beyond_);
@@ -94,8 +94,9 @@ class EyeView {
     return local.z > 0 ? layout_.cellOf(local) : -1;
   }
 
-  // What lies along d, -1 cells aside; `outside` decides what the outside shows (sky or ground,
-  // an exterior element) and returns false where nothing is.
+  // Whether daylight comes along d (in front of the frame): through a clear transition, or
+  // directly where the eye stands outdoors. `outside(d, id beyond)` decides what the outside shows
+  // there (the sky or ground for id 0, else an exterior element) and returns false for nothing.
   template <class Outside>
   bool look(const glm::dvec3& d, Outside outside, double& transmittance) const {
     const int c = cellOf(d);
@@ -114,15 +115,14 @@ class EyeView {
     return false;
   }
 
+  // The item seen along d: 0 for nothing, or behind the frame.
   uint32_t id(const glm::dvec3& d) const {
     const int c = cellOf(d);
     return c < 0 ? 0u : ids_[size_t(c)];
   }
-  bool outdoors() const { return outdoors_; }
 
  private:
   const ViewSources& s_;
-  glm::dvec3 eye_;
   Frame frame_;
   HemicubeLayout layout_;
   std::vector<uint32_t> ids_, beyond_;
