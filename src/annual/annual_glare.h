@@ -66,7 +66,6 @@ class GlareYear {
   AnnualGlareOptions options_;
   std::vector<int> operable_;
   std::vector<ViewGlareYear> views_;
-  std::vector<float> image_;
 };
 
 // Whether set `set` is part of the room's light when the operable groups whose bits are set in

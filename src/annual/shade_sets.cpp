@@ -39,9 +39,13 @@ std::vector<CoefficientSet> computeCoefficientSets(const Scene& scene, const std
     });
     r.outdoor_view = unshaded ? group < 0 : group == 0;
     // A closed switched glazing is its windows' closed glass, in this set alone.
-    const bool switched = closed && !scene.shade_groups[size_t(group)].diffusing();
-    set.coefficients = computeCoefficients(
-        switched ? switchedScene(scene, [group = group](int g) { return g == group; }) : scene, sensors, r, progress);
+    if (closed && !scene.shade_groups[size_t(group)].diffusing()) {
+      Scene switched = scene;
+      switchGlazing(switched, [group = group](int g) { return g == group; });
+      set.coefficients = computeCoefficients(switched, sensors, r, progress);
+    } else {
+      set.coefficients = computeCoefficients(scene, sensors, r, progress);
+    }
     sets.push_back(std::move(set));
   }
   return sets;

@@ -142,7 +142,7 @@ ViewCoefficients computeViewCoefficients(const ViewSources& s, const ViewCamera&
   // The hemicube around the line of sight covers the fisheye's hemisphere; its cells are a
   // fraction of a fisheye pixel so each sample finds its own.
   const Frame frame = Frame::fromNormal(f.forward);
-  const EyeView eye(s, view.position, frame, std::max(256, 2 * size * samples / 2));
+  const EyeView eye(s, view.position, frame, std::max(256, size * samples));
   const Mesh& mesh = s.items.mesh();
   SurfaceRows rows(s, out);
 

@@ -135,7 +135,7 @@ SolveResult solveScene(Scene scene_in, const SolveRequest& request, Progress& pr
 
   result.closed_shades = closedShadeGroups(scene, request);
   // Switched glazing closed: its windows are the closed glass for everything that follows.
-  result.scene = switchedScene(result.scene, [&](int g) { return result.closed_shades[size_t(g)]; });
+  switchGlazing(result.scene, [&](int g) { return result.closed_shades[size_t(g)]; });
   const std::vector<TransitionState> states = solveStates(scene, result.closed_shades);
   progress.begin("meshing");
   result.mesh = buildMesh(scene, request.mesh);

@@ -17,14 +17,12 @@ TransitionState closedState(const ShadeGroup& group) {
   return group.diffusing() ? TransitionState::Shaded : TransitionState::Clear;
 }
 
-Scene switchedScene(const Scene& scene, const std::function<bool(int group)>& closed) {
-  Scene out = scene;
-  for (Surface& s : out.surfaces) {
+void switchGlazing(Scene& scene, const std::function<bool(int group)>& closed) {
+  for (Surface& s : scene.surfaces) {
     if (!isTransition(s.role) || s.shade_group < 0) continue;
     const ShadeGroup& g = scene.shade_groups[size_t(s.shade_group)];
     if (!g.diffusing() && closed(s.shade_group)) s.material = g.closed_glazing;
   }
-  return out;
 }
 
 TransitionOptics::TransitionOptics(const Scene& scene, FresnelModel model,

@@ -27,11 +27,11 @@ std::vector<TransitionState> surfaceStates(const Scene& scene,
                                            const std::function<TransitionState(int group)>& of_group);
 
 // What a closed group's windows are in a set of coefficients or a solve: a diffusing shade is
-// Shaded; switched glazing is Clear, its windows given the closed glazing (switchedScene).
+// Shaded; switched glazing is Clear, its windows given the closed glazing (switchGlazing).
 TransitionState closedState(const ShadeGroup& group);
-// The scene with the windows of every switched-glazing group for which `closed(group)` holds
-// given that group's closed glazing; the scene itself where there are none.
-Scene switchedScene(const Scene& scene, const std::function<bool(int group)>& closed);
+// Gives the windows of every switched-glazing group for which `closed(group)` holds that
+// group's closed glazing; nothing changes where there are none.
+void switchGlazing(Scene& scene, const std::function<bool(int group)>& closed);
 
 class TransitionOptics {
  public:

@@ -14,6 +14,7 @@
 #include "gl_fixture.h"
 #include "io/glare_outputs.h"
 #include "scene_builder.h"
+#include "sunny_room.h"
 #include "scene/orientation.h"
 #include "sky/sky_model.h"
 #include "validation_log.h"
@@ -185,21 +186,6 @@ TEST_CASE("annual glare: through glazing the sky is seen times the pane's transm
 
 namespace {
 
-// The south room of the fisheye test (window glass 0.8 in the z = 4 wall, a blind of tau 0.05 and
-// rho 0.6 over it) under a clear sky with the sun 30 degrees up in the south.
-Scene sunnyRoom(double glass = 0.8) {
-  test::SceneBuilder sb;
-  const int grey = sb.material(glm::dvec3(0.5));
-  sb.boxInside({0, 0, 0}, {3, 2.5, 4}, grey);
-  sb.scene().surfaces.erase(sb.scene().surfaces.begin() + 5);
-  sb.rectangleWithHole({0, 0, 4}, {0, 2.5, 0}, {3, 0, 0}, 0.36, 0.84, 0.25, 0.75, grey);
-  sb.rectangle({0.75, 0.9, 4}, {0, 1.2, 0}, {1.5, 0, 0}, sb.glass(glass), Role::Window, "window");
-  Scene scene = sb.build();
-  scene.surfaces.back().shade_group = 0;
-  scene.shade_groups.push_back({"blind", 0.05, 0.6, true, "test"});
-  return scene;
-}
-
 // The light (sum of L omega) in the left, right, upper and lower halves of a fisheye.
 std::array<double, 4> halfFluxes(const glare::FisheyeImage& image) {
   std::array<double, 4> out{};
@@ -236,42 +222,29 @@ SolvedHour hourOf(const SolveResult& solved, const annual::Coefficients& c) {
   return h;
 }
 
-SolveRequest sunnySolve(bool closed) {
-  SolveRequest r;
-  r.scene_path = "<sunny room>";
-  r.mesh.element_size = 0.25;
-  r.solver.hemicube = 128;
-  r.backend = test::testBackend();
-  r.daylight.sky = "cie-clear";
-  r.daylight.sky_given = true;
-  r.daylight.sun_altitude = 30;
-  r.daylight.sun_azimuth = 180;
-  if (closed) r.shade_states = {{"blind", true}};
-  return r;
-}
 
 }  // namespace
 
 TEST_CASE("annual glare: the hour's DGP agrees with the solve's fisheye; the sun in the glazing is intolerable, the blind drawn is not") {
-  const Scene scene = sunnyRoom();
+  const Scene scene = test::sunnyRoom();
   ViewCamera v;
   v.name = "into the sun";
   v.position = {1.5, 0.6, 2.5};
   v.direction = glm::normalize(glm::dvec3(0, 0.3, 1));
   Progress quiet(true);
   // The point-in-time solves, open and closed: their sky and sun are the hour's.
-  const SolveResult open = solveScene(scene, sunnySolve(false), quiet);
-  const SolveResult closed = solveScene(scene, sunnySolve(true), quiet);
+  const SolveResult open = solveScene(scene, test::sunnySolve(false), quiet);
+  const SolveResult closed = solveScene(scene, test::sunnySolve(true), quiet);
   // And a view away from the window, down at the sun's patch on the floor: no sun in it, the
   // patch its glare source, DGP well below the cap.
   ViewCamera floor = v;
   floor.name = "the sunlit floor";
   floor.direction = glm::normalize(glm::dvec3(0.3, -0.5, -1));  // turned: left and right differ
   GlareSettings solve_glare;
-  const auto open_refs = evaluateViewGlare(sunnySolve(false), open, {v, floor}, solve_glare);
+  const auto open_refs = evaluateViewGlare(test::sunnySolve(false), open, {v, floor}, solve_glare);
   const glare::GlareResult& open_ref = open_refs[0].result;
   const glare::GlareResult& floor_ref = open_refs[1].result;
-  const glare::GlareResult closed_ref = evaluateViewGlare(sunnySolve(true), closed, {v}, solve_glare)[0].result;
+  const glare::GlareResult closed_ref = evaluateViewGlare(test::sunnySolve(true), closed, {v}, solve_glare)[0].result;
 
   const sky::DaylightConditions& day = open.daylight;
   REQUIRE(day.sky != nullptr);
@@ -343,7 +316,7 @@ TEST_CASE("annual glare: the sun's disc through dim glass, off the line of sight
   // solid angle and position index all show in DGP. One view, turned left, has the sun up and to
   // the right of its line of sight; the other, turned right, looks up past it (the sun below the
   // line, to the left).
-  const Scene scene = sunnyRoom(0.05);
+  const Scene scene = test::sunnyRoom(0.05);
   ViewCamera above, below;
   above.name = "the sun above the line of sight";
   above.position = below.position = {1.5, 0.6, 2.5};
@@ -351,8 +324,8 @@ TEST_CASE("annual glare: the sun's disc through dim glass, off the line of sight
   below.name = "the sun below the line of sight";
   below.direction = glm::normalize(glm::dvec3(-0.3, 0.9, 1));
   Progress quiet(true);
-  const SolveResult solved = solveScene(scene, sunnySolve(false), quiet);
-  const auto refs = evaluateViewGlare(sunnySolve(false), solved, {above, below}, GlareSettings{});
+  const SolveResult solved = solveScene(scene, test::sunnySolve(false), quiet);
+  const auto refs = evaluateViewGlare(test::sunnySolve(false), solved, {above, below}, GlareSettings{});
   annual::CoefficientRequest q = request(0.25);
   q.sun_directions = {solved.daylight.sun.direction()};
   q.views = {above, below};

@@ -12,6 +12,7 @@
 #include "io/glare_outputs.h"
 #include "render/fisheye.h"
 #include "scene_builder.h"
+#include "sunny_room.h"
 #include "validation_log.h"
 
 using namespace dayflux;
@@ -92,30 +93,10 @@ TEST_CASE("fisheye: a uniform room gives pi L; a luminous ceiling gives pi L F, 
 
 namespace {
 
-// A south room (its window in the z = 4 wall, glass 0.8) under a clear sky with the sun 30
-// degrees up in the south; the window's roller blind (tau 0.05, rho 0.6) open or closed.
+// The sunny room (sunny_room.h) solved, its blind open or closed.
 SolveResult sunnyRoom(bool closed) {
-  test::SceneBuilder sb;
-  const int grey = sb.material(glm::dvec3(0.5));
-  sb.boxInside({0, 0, 0}, {3, 2.5, 4}, grey);
-  sb.scene().surfaces.erase(sb.scene().surfaces.begin() + 5);  // the z = 4 wall, again with the window
-  sb.rectangleWithHole({0, 0, 4}, {0, 2.5, 0}, {3, 0, 0}, 0.36, 0.84, 0.25, 0.75, grey);
-  sb.rectangle({0.75, 0.9, 4}, {0, 1.2, 0}, {1.5, 0, 0}, sb.glass(0.8), Role::Window, "window");
-  Scene scene = sb.build();
-  scene.surfaces.back().shade_group = 0;
-  scene.shade_groups.push_back({"blind", 0.05, 0.6, true, "test"});
-  SolveRequest r;
-  r.scene_path = "<sunny room>";
-  r.mesh.element_size = 0.25;
-  r.solver.hemicube = 128;
-  r.backend = test::testBackend();
-  r.daylight.sky = "cie-clear";
-  r.daylight.sky_given = true;
-  r.daylight.sun_altitude = 30;
-  r.daylight.sun_azimuth = 180;
-  if (closed) r.shade_states = {{"blind", true}};
   Progress quiet(true);
-  return solveScene(scene, r, quiet);
+  return solveScene(test::sunnyRoom(), test::sunnySolve(closed), quiet);
 }
 
 }  // namespace
