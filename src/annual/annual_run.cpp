@@ -1,8 +1,9 @@
 #include "annual/annual_run.h"
 
-#include "daylight/model_input.h"
-
+#include <algorithm>
 #include <cmath>
+
+#include "daylight/model_input.h"
 
 #include "core/error.h"
 #include "io/pts.h"
@@ -209,6 +210,9 @@ AnnualResult runAnnual(const AnnualRequest& request, Progress& progress) {
     double seconds = 0;
     for (const auto& t : set.coefficients.timings) seconds += t.seconds;
     result.set_seconds.push_back(seconds);
+    for (const auto& w : set.coefficients.warnings) {
+      if (std::find(result.warnings.begin(), result.warnings.end(), w) == result.warnings.end()) result.warnings.push_back(w);
+    }
   }
   result.coefficients = result.sets[0].coefficients;
   result.coefficient_seconds = coefficient_clock.seconds();

@@ -14,6 +14,7 @@
 #include "daylight/sun_beam.h"
 #include "daylight/transition_optics.h"
 #include "daylight/window_transfer.h"
+#include "radiosity/item_workers.h"
 #include "radiosity/sensors.h"
 #include "scene/orientation.h"
 #include "scene/transition_check.h"
@@ -29,9 +30,10 @@ namespace {
 class PatchTransport {
  public:
   // `reflectance`: of an element of each receiving patch (photopic); its material's when empty.
-  PatchTransport(ItemScene& items, RoleMask receivers, DrawSet draw, const SolverOptions& options,
+  // Each patch's hemicube is drawn on `workers`.
+  PatchTransport(ItemWorkers& workers, RoleMask receivers, DrawSet draw, const SolverOptions& options,
                  size_t& hemicubes, const std::function<double(const Element&)>& reflectance = {}) {
-    const Mesh& mesh = items.mesh();
+    const Mesh& mesh = workers.items(0).mesh();
     local_.assign(mesh.patches.size(), -1);
     for (uint32_t p = 0; p < mesh.patches.size(); ++p) {
       const Element& e = mesh.elements[mesh.patches[p].first_element];
@@ -43,18 +45,26 @@ class PatchTransport {
     const size_t n = patches_.size();
     f_.assign(n * n, 0.0f);
     rows_.resize(n);
-    RadiositySolver solver(items, receivers, draw, options);
+    std::vector<size_t> reflecting;  // a black patch reflects nothing: its row is never used
     for (size_t q = 0; q < n; ++q) {
-      if (rho_[q] <= 0) continue;  // a black patch reflects nothing: its row is never used
+      if (rho_[q] > 0) reflecting.push_back(q);
+    }
+    std::vector<std::unique_ptr<RadiositySolver>> solvers;
+    for (int k = 0; k < workers.size(); ++k) {
+      solvers.push_back(std::make_unique<RadiositySolver>(workers.items(k), receivers, draw, options));
+    }
+    // Each item writes only its own patch's row of f_ and rows_.
+    workers.forEach(reflecting.size(), [&](int k, size_t i) {
+      const size_t q = reflecting[i];
       const Patch& patch = mesh.patches[patches_[q]];
-      for (const HemicubeShare& s : solver.formFactorsFrom(patch.centroid, Frame::fromNormal(patch.normal))) {
+      for (const HemicubeShare& s : solvers[size_t(k)]->formFactorsFrom(patch.centroid, Frame::fromNormal(patch.normal))) {
         const int p = local_[mesh.elements[s.element].patch];
         if (p < 0) continue;
         f_[q * n + size_t(p)] += float(s.value.x);
         rows_[q].push_back({s.element, float(s.value.x)});
       }
-      ++hemicubes;
-    }
+    });
+    hemicubes += reflecting.size();
   }
   struct RowEntry {
     uint32_t element;
@@ -214,7 +224,7 @@ namespace {
 
 // The exterior, direct per outside column (sky patches, the ground dome, the sun's bins), then
 // interreflected among its patches: their exitance per column.
-void solveExterior(ItemScene& items, const Mesh& mesh, const SolveRequest& solve, const std::vector<sky::SkyPatch>& patches,
+void solveExterior(ItemWorkers& workers, const Mesh& mesh, const SolveRequest& solve, const std::vector<sky::SkyPatch>& patches,
                    const std::vector<sky::Enu>& sun_bins, const Orientation& orientation, ExteriorSolution& result,
                    Progress& progress) {
   const size_t K = patches.size(), B = sun_bins.size();
@@ -222,7 +232,7 @@ void solveExterior(ItemScene& items, const Mesh& mesh, const SolveRequest& solve
   const RoleMask transition_roles = roleBit(Role::Window) | roleBit(Role::Opening);
   const DrawSet exterior_draw{roleBit(Role::Exterior), roleBit(Role::Interior) | transition_roles};
   progress.begin("exterior direct", double(K + K + B));
-  const PatchTransport exterior(items, roleBit(Role::Exterior), exterior_draw, solve.solver, result.hemicubes);
+  const PatchTransport exterior(workers, roleBit(Role::Exterior), exterior_draw, solve.solver, result.hemicubes);
   const size_t n = exterior.size();
   std::vector<float> direct(n * outside, 0.0f);
   const double cell = mesh.exterior_element_size / solve.projection_cells;
@@ -230,26 +240,45 @@ void solveExterior(ItemScene& items, const Mesh& mesh, const SolveRequest& solve
   popt.cells_per_element = solve.projection_cells;
   const sky::Sky unit(std::shared_ptr<const sky::SkyModel>(sky::makeSkyModel("uniform", 0, 0)), kPiValue);
   const auto unit_patches = sky::integratePatches(unit, patches);
-  auto shine = [&](const sky::Enu& to_source, double e, size_t column) {
-    projectDirectional(items, orientation.toScene(to_source), e, roleBit(Role::Exterior), exterior_draw, cell, popt,
-                       [&](uint32_t j, double flux) {
-                         direct[size_t(exterior.local(mesh.elements[j].patch)) * outside + column] += float(flux);
-                       });
-    ++result.projections;
+  // Every parallel projection: each sky patch, the ground dome below it (mirrored patch by
+  // patch, luminance 1, all into the ground's column), and each sun bin.
+  struct Shine {
+    sky::Enu to_source;
+    double e;
+    size_t column;
   };
-  size_t done = 0;
+  std::vector<Shine> shines;
   for (size_t p = 0; p < K; ++p) {
     const double e = glm::length(unit_patches[p].vector);
-    shine(unit_patches[p].vector / e, e, p);
-    // The ground dome below the horizon, mirrored patch by patch, luminance 1.
+    shines.push_back({unit_patches[p].vector / e, e, p});
     sky::Enu d = unit_patches[p].vector;
     d.z = -d.z;
-    shine(d / e, e, col_ground);
-    progress.update(double(done += 2));
+    shines.push_back({d / e, e, col_ground});
   }
-  for (size_t b = 0; b < B; ++b) {
-    shine(sun_bins[b], 1.0, col_sun + b);
-    progress.update(double(++done));
+  for (size_t b = 0; b < B; ++b) shines.push_back({sun_bins[b], 1.0, col_sun + b});
+  // Drawn on the workers in batches; what each delivers is added in the order above, since
+  // the ground's column sums many.
+  const size_t batch = size_t(16) * size_t(workers.size());
+  std::vector<std::vector<std::pair<uint32_t, double>>> delivered;
+  for (size_t first = 0; first < shines.size(); first += batch) {
+    const size_t count = std::min(batch, shines.size() - first);
+    delivered.assign(count, {});
+    workers.forEach(
+        count,
+        [&](int k, size_t i) {
+          const Shine& sh = shines[first + i];
+          projectDirectional(workers.items(k), orientation.toScene(sh.to_source), sh.e, roleBit(Role::Exterior),
+                             exterior_draw, cell, popt,
+                             [&](uint32_t j, double flux) { delivered[i].emplace_back(j, flux); });
+        },
+        [&](size_t done) { progress.update(double(first + done)); });
+    for (size_t i = 0; i < count; ++i) {
+      const size_t column = shines[first + i].column;
+      for (const auto& [j, flux] : delivered[i]) {
+        direct[size_t(exterior.local(mesh.elements[j].patch)) * outside + column] += float(flux);
+      }
+      ++result.projections;
+    }
   }
   progress.end();
   progress.begin("exterior interreflection");
@@ -302,199 +331,238 @@ std::vector<float> gatherThroughGlazing(const Element& w, const OutwardView& vie
   return g;
 }
 
-}  // namespace
+// Where each of a set's columns lies: sky patches, the ground, the sun bins (together the
+// outside columns), then the exterior's patches as further sources of the interior.
+struct Columns {
+  size_t K = 0, B = 0;
+  size_t col_ground = 0, col_sun = 0, outside = 0;
+  size_t ext_first = 0, n_ext = 0, S = 0;
+};
 
-Coefficients computeCoefficients(const Scene& scene_in, const std::vector<Sensor>& sensors,
-                                 const CoefficientRequest& request, Progress& progress) {
-  Coefficients out;
-  Stopwatch clock;
-  auto record = [&](const std::string& name) {
-    out.timings.push_back({name, clock.seconds()});
-    clock.restart();
-  };
-  // The scene as the model check left it (windows already facing their rooms).
-  const Scene& scene = scene_in;
-  const SolveRequest& solve = request.solve;
-  progress.begin("meshing");
-  const Mesh mesh = buildMesh(scene, solve.mesh);
-  progress.end(std::to_string(mesh.elements.size()) + " elements");
-  out.elements = mesh.elements.size();
-  out.window_elements = mesh.count(Role::Window) + mesh.count(Role::Opening);
-  auto context = gl::createOffscreenContext(solve.backend);
-  out.gl = context->info();
-  ItemScene items(*context, scene, mesh);
-  const Orientation orientation(solve.north);
-  record("mesh and gl");
-
-  // ---- columns ----
-  out.patches = request.sky_subdivision > 1 ? sky::reinhartPatches(request.sky_subdivision)
-                                            : sky::tregenzaPatches();
-  out.sun_bins = sunBins(request.sun_directions, request.sun_subdivision);
-  const size_t K = out.patches.size(), B = out.sun_bins.size();
-  const size_t col_ground = K, col_sun = K + 1, outside = K + 1 + B;
-
-  // ---- exterior: solved once per scene (solveExterior), whatever the windows let in ----
-  const RoleMask transition_roles = roleBit(Role::Window) | roleBit(Role::Opening);
-  const bool has_exterior = mesh.count(Role::Exterior) > 0;
-  std::shared_ptr<ExteriorSolution> exterior = request.exterior ? request.exterior : std::make_shared<ExteriorSolution>();
-  if (has_exterior && !exterior->solved) {
-    solveExterior(items, mesh, solve, out.patches, out.sun_bins, orientation, *exterior, progress);
-    out.hemicubes += exterior->hemicubes;  // drawn for this set; the others reuse them
-    out.projections += exterior->projections;
+// What the interior stages share, read-only.
+struct InteriorInputs {
+  const Mesh& mesh;
+  const Columns& cols;
+  const ExteriorSolution* exterior;  // null without exterior geometry
+  // The source column of exterior element j seen from inside: its patch, or -1 without exterior.
+  int extSource(uint32_t j) const {
+    return exterior ? int(cols.ext_first) + exterior->local[mesh.elements[j].patch] : -1;
   }
-  record("exterior");
+};
 
-  // The interior's sources: the outside columns, then each exterior patch (unit luminance).
-  const size_t ext_first = outside, n_ext = has_exterior ? exterior->patches : 0;
-  const std::vector<float>& ext_exitance = exterior->exitance;
-  const size_t S = outside + n_ext;
-  auto extSource = [&](uint32_t element) -> int {
-    return has_exterior ? int(ext_first) + exterior->local[mesh.elements[element].patch] : -1;
-  };
-
-  // ---- window transfer: one gather and one shot per transition element, for all sources ----
-  TransitionOptics optics(scene, solve.fresnel, request.surface_states);
-  // A closed shade's own light, per source (lm, what it sends into the room): its element then
-  // shows exitance like a room surface.
+// The direct light through the windows, per element and source (lm), and each closed shade's
+// own light per source (lm, what it sends into the room: its element then shows exitance like
+// a room surface).
+struct WindowLight {
+  std::vector<float> direct_in;  // element x source
   std::unordered_map<uint32_t, std::vector<float>> shade_emitted;
+};
+
+// ---- window transfer: one gather and one shot per transition element, for all sources ----
+// Each element's contribution is measured on a worker as the list of additions it makes, and
+// the lists are added in element order, so the sums do not depend on the workers.
+void transferColumns(ItemWorkers& workers, const InteriorInputs& in, const SolveRequest& solve,
+                     const TransitionOptics& optics, const CellColumns& cell_columns, const Orientation& orientation,
+                     const std::vector<sky::Enu>& sun_bins, WindowLight& light, size_t& hemicubes, Progress& progress) {
+  const Mesh& mesh = in.mesh;
+  const Columns& cols = in.cols;
+  const size_t S = cols.S;
+  const RoleMask transition_roles = roleBit(Role::Window) | roleBit(Role::Opening);
   const RoleMask interior_role = roleBit(Role::Interior);
   const DrawSet interior_draw{roleBit(Role::Interior) | transition_roles, roleBit(Role::Exterior)};
-  std::vector<float> direct_in(mesh.elements.size() * S, 0.0f);  // element x source, lm
-  CellColumns cell_columns(out.patches, int(col_ground), orientation);
-  {
-    const int out_res = solve.window_hemicube > 0 ? solve.window_hemicube : solve.solver.hemicube;
-    const HemicubeLayout out_layout(out_res), in_layout(solve.solver.hemicube);
-    HemicubeIntegrator integrator(in_layout, items, solve.solver.hybrid);
-    std::vector<uint32_t> outward_cell(in_layout.cellCount());
-    for (size_t c = 0; c < outward_cell.size(); ++c) {
-      const glm::dvec3 d = in_layout.localDirection(c);
-      outward_cell[c] = uint32_t(out_layout.cellOf({-d.x, d.y, d.z}));
-    }
-    const DrawSet out_draw{roleBit(Role::Exterior), roleBit(Role::Interior) | transition_roles};
+  const DrawSet out_draw{roleBit(Role::Exterior), roleBit(Role::Interior) | transition_roles};
+  const int out_res = solve.window_hemicube > 0 ? solve.window_hemicube : solve.solver.hemicube;
+  const HemicubeLayout out_layout(out_res), in_layout(solve.solver.hemicube);
+  std::vector<uint32_t> outward_cell(in_layout.cellCount());
+  for (size_t c = 0; c < outward_cell.size(); ++c) {
+    const glm::dvec3 d = in_layout.localDirection(c);
+    outward_cell[c] = uint32_t(out_layout.cellOf({-d.x, d.y, d.z}));
+  }
+  struct Worker {
+    TransitionOptics optics;
+    CellColumns cells;
+    HemicubeIntegrator integrator;
     std::vector<uint32_t> ids_out, ids_in;
-    std::vector<int> source(out_layout.cellCount());
-    std::vector<double> factor(mesh.elements.size(), -1.0);
-    std::vector<uint32_t> transitions;
-    for (uint32_t j = 0; j < mesh.elements.size(); ++j) {
-      if (isTransition(mesh.elements[j].role)) transitions.push_back(j);
+    std::vector<int> source;
+    std::vector<double> factor;
+  };
+  std::vector<std::unique_ptr<Worker>> per_worker;
+  for (int k = 0; k < workers.size(); ++k) {
+    per_worker.push_back(std::make_unique<Worker>(Worker{optics, cell_columns,
+                                                         HemicubeIntegrator(in_layout, workers.items(k), solve.solver.hybrid),
+                                                         {}, {}, std::vector<int>(out_layout.cellCount()),
+                                                         std::vector<double>(mesh.elements.size(), -1.0)}));
+  }
+  // What one element adds: to direct_in at flat indices, in order; or, behind a closed shade,
+  // its emitted light per source and the form factors it spreads it along.
+  struct Additions {
+    bool blocked = false, shaded = false;
+    std::vector<std::pair<size_t, float>> adds;
+    std::vector<float> emitted;
+    std::vector<std::pair<uint32_t, float>> spread;
+  };
+  auto measure = [&](int k, uint32_t element) {
+    Worker& wk = *per_worker[size_t(k)];
+    ItemScene& items = workers.items(k);
+    Additions a;
+    const Element& w = mesh.elements[element];
+    if (wk.optics.state(w) == TransitionState::Blocked) {
+      a.blocked = true;
+      return a;
     }
-    progress.begin("window transfer", double(transitions.size()));
-    for (size_t t = 0; t < transitions.size(); ++t) {
-      const Element& w = mesh.elements[transitions[t]];
-      if (optics.state(w) == TransitionState::Blocked) {
-        progress.update(double(t + 1));
-        continue;
+    const Frame inf = Frame::fromNormal(w.normal), outf = outwardFrame(inf);
+    const glm::dvec3 eye_out = w.centroid + items.eyeOffset() * outf.n;
+    items.renderHemicube(out_layout, eye_out, outf, out_draw, wk.ids_out);
+    const std::vector<int>& sky_of_cell = wk.cells.table(outf, out_layout);
+    for (size_t c = 0; c < wk.ids_out.size(); ++c) {
+      const uint32_t id = wk.ids_out[c];
+      if (id == 0) {
+        wk.source[c] = sky_of_cell[c];
+      } else if (items.isElement(id)) {
+        const Element& e = mesh.elements[id - 1];
+        wk.source[c] = glm::dot(e.normal, eye_out - e.centroid) > 0 ? in.extSource(id - 1) : -1;
+      } else {
+        wk.source[c] = -1;
       }
-      const Frame in = Frame::fromNormal(w.normal), outf = outwardFrame(in);
-      const glm::dvec3 eye_out = w.centroid + items.eyeOffset() * outf.n;
-      items.renderHemicube(out_layout, eye_out, outf, out_draw, ids_out);
-      const std::vector<int>& sky_of_cell = cell_columns.table(outf, out_layout);
-      for (size_t c = 0; c < ids_out.size(); ++c) {
-        const uint32_t id = ids_out[c];
-        if (id == 0) {
-          source[c] = sky_of_cell[c];
-        } else if (items.isElement(id)) {
-          const Element& k = mesh.elements[id - 1];
-          source[c] = glm::dot(k.normal, eye_out - k.centroid) > 0 ? extSource(id - 1) : -1;
-        } else {
-          source[c] = -1;
+    }
+    const glm::dvec3 eye_in = w.centroid + items.eyeOffset() * inf.n;
+    items.renderHemicube(in_layout, eye_in, inf, interior_draw, wk.ids_in);
+    const std::vector<glm::dvec3>& trans = wk.optics.cellTable(w, in_layout);
+    const auto& shares = wk.integrator.integrate(wk.ids_in, eye_in, inf, interior_role, nullptr);
+    if (const ShadeGroup* shade = wk.optics.closedShade(w)) {
+      a.shaded = true;
+      a.emitted = gatherThroughGlazing(w, {out_layout, wk.ids_out, wk.source, outf}, in_layout, outward_cell, trans,
+                                       wk.optics, orientation, sun_bins, cols.col_sun, S);
+      for (float& v : a.emitted) v *= float(shade->transmittance);
+      for (const HemicubeShare& s : shares) a.spread.emplace_back(s.element, float(s.value.x));
+      return a;
+    }
+    std::vector<uint32_t> marked;
+    for (const HemicubeShare& s : shares) {
+      if (s.ray_cell < 0) {
+        wk.factor[s.element] = s.scalar;
+        marked.push_back(s.element);
+      } else {
+        const int src = wk.source[outward_cell[size_t(s.ray_cell)]];
+        if (src >= 0) {
+          a.adds.emplace_back(size_t(s.element) * S + size_t(src),
+                              float(kPiValue * w.area * photopic(trans[size_t(s.ray_cell)]) * s.scalar));
         }
       }
-      const glm::dvec3 eye_in = w.centroid + items.eyeOffset() * in.n;
-      items.renderHemicube(in_layout, eye_in, in, interior_draw, ids_in);
-      out.hemicubes += 2;
-      const std::vector<glm::dvec3>& trans = optics.cellTable(w, in_layout);
-      const auto& shares = integrator.integrate(ids_in, eye_in, in, interior_role, nullptr);
-      if (const ShadeGroup* shade = optics.closedShade(w)) {
-        std::vector<float>& emitted = shade_emitted[transitions[t]];
-        emitted = gatherThroughGlazing(w, {out_layout, ids_out, source, outf}, in_layout, outward_cell, trans,
-                                       optics, orientation, out.sun_bins, col_sun, S);
-        for (float& v : emitted) v *= float(shade->transmittance);
+    }
+    for (size_t c = 0; c < wk.ids_in.size(); ++c) {
+      const uint32_t id = wk.ids_in[c];
+      if (!items.isElement(id) || wk.factor[id - 1] < 0) continue;
+      const int src = wk.source[outward_cell[c]];
+      if (src < 0) continue;
+      a.adds.emplace_back(size_t(id - 1) * S + size_t(src),
+                          float(kPiValue * w.area * photopic(trans[c]) * in_layout.deltaFormFactor(c) * wk.factor[id - 1]));
+    }
+    for (uint32_t j : marked) wk.factor[j] = -1;
+    return a;
+  };
+
+  std::vector<uint32_t> transitions;
+  for (uint32_t j = 0; j < mesh.elements.size(); ++j) {
+    if (isTransition(mesh.elements[j].role)) transitions.push_back(j);
+  }
+  progress.begin("window transfer", double(transitions.size()));
+  const size_t batch = size_t(8) * size_t(workers.size());
+  std::vector<Additions> measured;
+  for (size_t first = 0; first < transitions.size(); first += batch) {
+    const size_t n = std::min(batch, transitions.size() - first);
+    measured.assign(n, Additions{});
+    workers.forEach(
+        n, [&](int k, size_t i) { measured[i] = measure(k, transitions[first + i]); },
+        [&](size_t done) { progress.update(double(first + done)); });
+    for (size_t i = 0; i < n; ++i) {
+      Additions& a = measured[i];
+      if (a.blocked) continue;
+      hemicubes += 2;
+      if (a.shaded) {
         // Lambertian: every element it sees takes its form factor's share of each source.
-        for (const HemicubeShare& s : shares) {
-          float* d = &direct_in[size_t(s.element) * S];
-          for (size_t src = 0; src < S; ++src) d[src] += float(s.value.x) * emitted[src];
+        for (const auto& [element, f] : a.spread) {
+          float* d = &light.direct_in[size_t(element) * S];
+          for (size_t src = 0; src < S; ++src) d[src] += f * a.emitted[src];
         }
-        progress.update(double(t + 1));
+        light.shade_emitted[transitions[first + i]] = std::move(a.emitted);
         continue;
       }
-      std::vector<uint32_t> marked;
-      for (const HemicubeShare& s : shares) {
-        if (s.ray_cell < 0) {
-          factor[s.element] = s.scalar;
-          marked.push_back(s.element);
-        } else {
-          const int src = source[outward_cell[size_t(s.ray_cell)]];
-          if (src >= 0) {
-            direct_in[size_t(s.element) * S + size_t(src)] +=
-                float(kPiValue * w.area * photopic(trans[size_t(s.ray_cell)]) * s.scalar);
-          }
-        }
-      }
-      for (size_t c = 0; c < ids_in.size(); ++c) {
-        const uint32_t id = ids_in[c];
-        if (!items.isElement(id) || factor[id - 1] < 0) continue;
-        const int src = source[outward_cell[c]];
-        if (src < 0) continue;
-        direct_in[size_t(id - 1) * S + size_t(src)] +=
-            float(kPiValue * w.area * photopic(trans[c]) * in_layout.deltaFormFactor(c) * factor[id - 1]);
-      }
-      for (uint32_t j : marked) factor[j] = -1;
-      progress.update(double(t + 1));
+      for (const auto& [index, value] : a.adds) light.direct_in[index] += value;
     }
-    progress.end(std::to_string(transitions.size()) + " elements");
   }
-  record("window transfer");
+  progress.end(std::to_string(transitions.size()) + " elements");
+}
 
-  // ---- the sun's beam through the transitions, per bin ----
+// ---- the sun's beam through the transitions, per bin: each bin has its own column ----
+void sunBeamColumns(ItemWorkers& workers, const SolveRequest& solve, const TransitionOptics& optics,
+                    const Orientation& orientation, const std::vector<sky::Enu>& sun_bins, const Columns& cols,
+                    std::vector<float>& direct_in, size_t& projections, Progress& progress) {
+  const size_t B = sun_bins.size();
   progress.begin("sun beams", double(B));
-  ProjectionOptions popt;
-  popt.cells_per_element = solve.projection_cells;
+  ProjectionOptions bin_options;
   // Bins are many: their beams are drawn at half the cells of a single solve's.
-  ProjectionOptions bin_options = popt;
-  bin_options.cells_per_element = popt.cells_per_element / 2;
-  for (size_t b = 0; b < B; ++b) {
-    const SunBeam beam(items, optics, orientation.toScene(out.sun_bins[b]), 1.0, {}, bin_options, interior_role);
-    out.projections += beam.projections();
-    beam.forEachFlux([&](uint32_t j, const glm::dvec3& flux) {
-      direct_in[size_t(j) * S + col_sun + b] += float(photopic(flux));
-    });
-    progress.update(double(b + 1));
-  }
+  bin_options.cells_per_element = solve.projection_cells / 2;
+  std::vector<TransitionOptics> worker_optics(size_t(workers.size()), optics);
+  std::vector<size_t> drawn(B, 0);
+  workers.forEach(
+      B,
+      [&](int k, size_t b) {
+        const SunBeam beam(workers.items(k), worker_optics[size_t(k)], orientation.toScene(sun_bins[b]), 1.0, {},
+                           bin_options, roleBit(Role::Interior));
+        drawn[b] = beam.projections();
+        beam.forEachFlux([&](uint32_t j, const glm::dvec3& flux) {
+          direct_in[size_t(j) * cols.S + cols.col_sun + b] += float(photopic(flux));
+        });
+      },
+      [&](size_t done) { progress.update(double(done)); });
+  for (size_t d : drawn) projections += d;
   progress.end(std::to_string(B) + " bins");
-  record("sun beams");
+}
 
-  // ---- interior interreflection, all outside columns at once ----
+
+// ---- interior interreflection, all outside columns at once ----
+// Returns the room elements' (and closed shades') exitance, elements x outside columns, lm/m2.
+std::vector<float> interiorExitance(ItemWorkers& workers, const InteriorInputs& in, const SolveRequest& solve,
+                                    const TransitionOptics& optics, WindowLight& light, size_t& hemicubes,
+                                    Progress& progress) {
+  const Mesh& mesh = in.mesh;
+  const Columns& cols = in.cols;
+  const size_t outside = cols.outside, S = cols.S, n_ext = cols.n_ext;
+  std::vector<float>& direct_in = light.direct_in;
   // The exterior's patches, as sources through the windows, become outside columns first: the
   // room then has as many right-hand sides as the sky, ground and sun.
   if (n_ext > 0) {
+    const std::vector<float>& ext_exitance = in.exterior->exitance;
     for (uint32_t j = 0; j < mesh.elements.size(); ++j) {
       float* d = &direct_in[size_t(j) * S];
       for (size_t q = 0; q < n_ext; ++q) {
-        const float via = d[ext_first + q];
+        const float via = d[cols.ext_first + q];
         if (via == 0) continue;
         const float* m = &ext_exitance[q * outside];
         for (size_t k = 0; k < outside; ++k) d[k] += via * m[k] / float(kPiValue);
       }
     }
-  }
-  for (auto& [j, emitted] : shade_emitted) {
-    for (size_t q = 0; q < n_ext; ++q) {
-      const float via = emitted[ext_first + q];
-      if (via == 0) continue;
-      const float* m = &ext_exitance[q * outside];
-      for (size_t k = 0; k < outside; ++k) emitted[k] += via * m[k] / float(kPiValue);
+    for (auto& [j, emitted] : light.shade_emitted) {
+      for (size_t q = 0; q < n_ext; ++q) {
+        const float via = emitted[cols.ext_first + q];
+        if (via == 0) continue;
+        const float* m = &ext_exitance[q * outside];
+        for (size_t k = 0; k < outside; ++k) emitted[k] += via * m[k] / float(kPiValue);
+      }
     }
   }
   progress.begin("interior interreflection");
+  const RoleMask transition_roles = roleBit(Role::Window) | roleBit(Role::Opening);
+  const RoleMask interior_role = roleBit(Role::Interior);
+  const DrawSet interior_draw{roleBit(Role::Interior) | transition_roles, roleBit(Role::Exterior)};
   // A closed shade is a room surface too: it sends part of the room's light back in.
-  const RoleMask room_side = shade_emitted.empty() ? interior_role : interior_role | transition_roles;
-  const PatchTransport interior(items, room_side, interior_draw, solve.solver, out.hemicubes,
-                                [&](const Element& e) {
-                                  if (e.role == Role::Interior) return photopic(e.reflectance);
-                                  const ShadeGroup* shade = optics.closedShade(e);
-                                  return shade ? shade->reflectance : 0.0;
-                                });
+  const RoleMask room_side = light.shade_emitted.empty() ? interior_role : interior_role | transition_roles;
+  const PatchTransport interior(workers, room_side, interior_draw, solve.solver, hemicubes, [&](const Element& e) {
+    if (e.role == Role::Interior) return photopic(e.reflectance);
+    const ShadeGroup* shade = optics.closedShade(e);
+    return shade ? shade->reflectance : 0.0;
+  });
   const size_t n_in = interior.size();
   std::vector<float> patch_direct(n_in * outside, 0.0f);
   for (uint32_t j = 0; j < mesh.elements.size(); ++j) {
@@ -528,18 +596,271 @@ Coefficients computeCoefficients(const Scene& scene_in, const std::vector<Sensor
             float(rho * (direct_in[size_t(j) * S + k] + indirect[size_t(j) * outside + k]) / e.area);
       }
     }
-    const auto emitted = shade_emitted.find(j);
-    if (emitted == shade_emitted.end()) continue;
+    const auto emitted = light.shade_emitted.find(j);
+    if (emitted == light.shade_emitted.end()) continue;
     for (size_t k = 0; k < outside; ++k) exitance[size_t(j) * outside + k] += float(emitted->second[k] / e.area);
   }
   progress.end(std::to_string(n_in) + " patches");
+  return exitance;
+}
+
+// ---- sensors: each one's row of every table, from its own hemicubes ----
+// One per worker: its meter's buffers and its own copies of the optics' and the sky's caches.
+class SensorCoefficients {
+ public:
+  struct Shared {
+    const InteriorInputs& in;
+    const CoefficientRequest& request;
+    const std::vector<float>& exitance;      // elements x outside columns
+    const std::vector<glm::dvec3>& sun_scene;  // every hour's sun, scene frame
+  };
+  SensorCoefficients(ItemScene& items, const Shared& shared, const TransitionOptics& optics,
+                     const CellColumns& cell_columns)
+      : items_(items),
+        shared_(shared),
+        optics_(optics),
+        cells_(cell_columns),
+        layout_(shared.request.solve.sensor_hemicube),
+        integrator_(layout_, items, measuringOptions(shared.request.solve.solver.hybrid, shared.request.solve.sensor_exact)),
+        e_(shared.in.cols.S),
+        factor_(shared.in.mesh.elements.size(), -1.0) {}
+
+  // Fills row si of out's tables and out.surroundings[si]; returns the hemicubes drawn.
+  size_t measure(const Sensor& sensor, size_t si, Coefficients& out);
+
+ private:
+  // The source seen along world direction d past the transitions (`id_beyond`; or, outdoors,
+  // directly): the sky patch, the ground or an exterior patch; -1 for nothing that carries
+  // daylight. `cell`: the coarse cell d runs through (its column from the frame's table), or -1.
+  int outsideSource(const glm::dvec3& d, uint32_t id_beyond, int cell, const glm::dvec3& eye) const;
+  // Per cell (item `id` seen along d, `id_beyond` past it): the source and the weight (pi x
+  // transmittance) a unit of its luminance gives.
+  int cellSource(uint32_t id, const glm::dvec3& d, uint32_t id_beyond, int cell, const glm::dvec3& eye,
+                 double& weight) const;
+  // The beam on the sensor for every hour's sun: what its hemicube sees in that direction.
+  void directSun(const Sensor& sensor, const Frame& frame, size_t si, Coefficients& out) const;
+  uint32_t beyondOf(size_t c) const { return beyond_.empty() ? 0u : beyond_[c]; }
+
+  ItemScene& items_;
+  const Shared& shared_;
+  TransitionOptics optics_;
+  CellColumns cells_;
+  HemicubeLayout layout_;
+  HemicubeIntegrator integrator_;
+  std::vector<uint32_t> ids_, beyond_, fine_beyond_;
+  RefinedCells fine_;
+  std::vector<double> e_;
+  std::vector<double> factor_;
+  const std::vector<int>* sky_of_cell_ = nullptr;
+  bool outdoors_ = false;
+};
+
+int SensorCoefficients::outsideSource(const glm::dvec3& d, uint32_t id_beyond, int cell, const glm::dvec3& eye) const {
+  if (id_beyond == 0) return cell >= 0 ? (*sky_of_cell_)[size_t(cell)] : cells_.at(d);
+  if (!items_.isElement(id_beyond)) return -1;
+  const Element& k = shared_.in.mesh.elements[id_beyond - 1];
+  if (k.role != Role::Exterior || glm::dot(k.normal, eye - k.centroid) <= 0) return -1;
+  return shared_.in.extSource(id_beyond - 1);
+}
+
+int SensorCoefficients::cellSource(uint32_t id, const glm::dvec3& d, uint32_t id_beyond, int cell,
+                                   const glm::dvec3& eye, double& weight) const {
+  const bool own_view = outdoors_ && shared_.request.outdoor_view;
+  if (id == 0) {
+    weight = kPiValue;
+    return own_view ? outsideSource(d, 0, cell, eye) : -1;
+  }
+  if (!items_.isElement(id)) return -1;
+  const Element& k = shared_.in.mesh.elements[id - 1];
+  if (isTransition(k.role)) {
+    weight = kPiValue * photopic(optics_.transmittance(k, std::abs(glm::dot(d, k.normal))));
+    return outsideSource(d, id_beyond, cell, eye);
+  }
+  if (k.role == Role::Exterior && own_view) {
+    weight = kPiValue;
+    return shared_.in.extSource(id - 1);
+  }
+  return -1;
+}
+
+size_t SensorCoefficients::measure(const Sensor& sensor, size_t si, Coefficients& out) {
+  const Mesh& mesh = shared_.in.mesh;
+  const Columns& cols = shared_.in.cols;
+  const size_t outside = cols.outside;
+  size_t hemicubes = 0;
+  const Frame frame = Frame::fromNormal(sensor.direction);
+  items_.renderHemicube(layout_, sensor.position, frame, sensorDrawSet(), ids_);
+  ++hemicubes;
+  bool through = false;
+  for (uint32_t id : ids_) through = through || (items_.isElement(id) && isTransition(mesh.elements[id - 1].role));
+  out.surroundings[si] = surroundingsOf(items_, layout_, ids_, sensor.position);
+  outdoors_ = out.surroundings[si].outdoors();
+  // The same fine cells as a point-in-time solve's sensors, where thin occluders stand in
+  // front of the windows; looked beyond with the same fine cells.
+  refineOverTransitions(items_, layout_, sensor.position, frame, kSensorRefinement, sensorDrawSet(), fine_);
+  const DrawSet beyond_draw{roleBit(Role::Exterior), roleBit(Role::Interior)};
+  beyond_.clear();
+  if (through || !fine_.empty()) {
+    items_.renderHemicube(layout_, sensor.position, frame, beyond_draw, beyond_);
+    ++hemicubes;
+  }
+  if (!fine_.empty()) items_.renderViews(fine_.views, fine_.width, fine_.height, beyond_draw, fine_beyond_);
+  sky_of_cell_ = &cells_.table(frame, layout_);
+  const bool own_view = outdoors_ && shared_.request.outdoor_view;
+  std::fill(e_.begin(), e_.end(), 0.0);
+  glm::dvec3 empty;
+  const auto& shares = integrator_.integrate(ids_, sensor.position, frame, sensorSources(outdoors_), nullptr, &empty,
+                                             &fine_, nullptr);
+  std::vector<uint32_t> marked;
+  for (const HemicubeShare& s : shares) {
+    const Element& k = mesh.elements[s.element];
+    if (k.role == Role::Interior || optics_.closedShade(k)) {
+      // A room surface (or a closed shade): its exitance per source, weighted by the form factor.
+      const double f = s.value.x;
+      const float* m = &shared_.exitance[size_t(s.element) * outside];
+      for (size_t src = 0; src < outside; ++src) e_[src] += f * m[src];
+    } else if (s.ray_cell < 0) {
+      factor_[s.element] = s.scalar;
+      marked.push_back(s.element);
+    } else {
+      double weight = 0;
+      const size_t c = size_t(s.ray_cell);
+      const int src = cellSource(ids_[c], frame.toWorld(layout_.localDirection(c)), beyondOf(c), int(c),
+                                 sensor.position, weight);
+      if (src >= 0) e_[size_t(src)] += weight * s.scalar;
+    }
+  }
+  // What each cell (or, where refined, each fine cell) shows, times its element's factor.
+  auto addCell = [&](uint32_t id, const glm::dvec3& d, uint32_t id_beyond, int cell, double dff) {
+    double f = 1;
+    if (id != 0) {
+      if (!items_.isElement(id) || factor_[id - 1] < 0) return;
+      f = factor_[id - 1];
+    } else if (!own_view) {
+      return;
+    }
+    double weight = 0;
+    const int src = cellSource(id, d, id_beyond, cell, sensor.position, weight);
+    if (src >= 0) e_[size_t(src)] += weight * dff * f;
+  };
+  for (size_t c = 0; c < ids_.size(); ++c) {
+    if (fine_.refined(uint32_t(c))) continue;
+    addCell(ids_[c], frame.toWorld(layout_.localDirection(c)), beyondOf(c), int(c), layout_.deltaFormFactor(c));
+  }
+  for (size_t q = 0; q < fine_.ids.size(); ++q) {
+    addCell(fine_.ids[q], frame.toWorld(fine_.dir[q]), fine_beyond_[fine_.pixel[q]], -1, fine_.dff[q]);
+  }
+  for (uint32_t j : marked) factor_[j] = -1;
+  // Resolve the exterior's patches into the outside columns.
+  for (size_t q = 0; q < cols.n_ext; ++q) {
+    const double via = e_[cols.ext_first + q];
+    if (via == 0) continue;
+    for (size_t k = 0; k < outside; ++k) e_[k] += via * shared_.in.exterior->exitance[q * outside + k] / kPiValue;
+  }
+  for (size_t k = 0; k < cols.K; ++k) out.sky[si * cols.K + k] = float(e_[k]);
+  out.ground[si] = float(e_[cols.col_ground]);
+  for (size_t b = 0; b < cols.B; ++b) out.sun[si * cols.B + b] = float(e_[cols.col_sun + b]);
+  directSun(sensor, frame, si, out);
+  return hemicubes;
+}
+
+void SensorCoefficients::directSun(const Sensor& sensor, const Frame& frame, size_t si, Coefficients& out) const {
+  const Mesh& mesh = shared_.in.mesh;
+  const size_t H = shared_.sun_scene.size();
+  for (size_t h = 0; h < H; ++h) {
+    const glm::dvec3 d = shared_.sun_scene[h];
+    const double cos_s = glm::dot(d, sensor.direction);
+    if (cos_s <= 0) continue;
+    const glm::dvec3 local = frame.toLocal(d);
+    const int c = layout_.cellOf(local);
+    if (c < 0) continue;
+    // A point's view of the sun: the fine cell where the cell was refined (a blind's slat).
+    uint32_t id = ids_[size_t(c)], id_beyond = beyondOf(size_t(c));
+    if (fine_.refined(uint32_t(c))) {
+      const uint32_t q = fine_.first[size_t(c)] + uint32_t(layout_.subCellOf(local, fine_.k));
+      id = fine_.ids[q];
+      id_beyond = fine_beyond_[fine_.pixel[q]];
+    }
+    double t = 0;
+    if (id == 0) {
+      t = outdoors_ && shared_.request.outdoor_view ? 1.0 : 0.0;
+    } else if (items_.isElement(id) && isTransition(mesh.elements[id - 1].role) && id_beyond == 0) {
+      const Element& w = mesh.elements[id - 1];
+      t = photopic(optics_.transmittance(w, std::abs(glm::dot(d, w.normal))));
+    }
+    out.direct[si * H + h] = float(cos_s * t);
+  }
+}
+
+}  // namespace
+
+Coefficients computeCoefficients(const Scene& scene, const std::vector<Sensor>& sensors,
+                                 const CoefficientRequest& request, Progress& progress) {
+  Coefficients out;
+  Stopwatch clock;
+  auto record = [&](const std::string& name) {
+    out.timings.push_back({name, clock.seconds()});
+    clock.restart();
+  };
+  // The scene as the model check left it (windows already facing their rooms).
+  const SolveRequest& solve = request.solve;
+  progress.begin("meshing");
+  const Mesh mesh = buildMesh(scene, solve.mesh);
+  progress.end(std::to_string(mesh.elements.size()) + " elements");
+  out.elements = mesh.elements.size();
+  out.window_elements = mesh.count(Role::Window) + mesh.count(Role::Opening);
+  auto context = gl::createOffscreenContext(solve.backend);
+  out.gl = context->info();
+  ItemScene items(*context, scene, mesh);
+  ItemWorkers workers(items, *context, scene, solve.threads > 0 ? solve.threads : defaultWorkerCount());
+  if (!workers.startWarning().empty()) out.warnings.push_back(workers.startWarning());
+  const Orientation orientation(solve.north);
+  record("mesh and gl");
+
+  // ---- columns ----
+  out.patches = request.sky_subdivision > 1 ? sky::reinhartPatches(request.sky_subdivision)
+                                            : sky::tregenzaPatches();
+  out.sun_bins = sunBins(request.sun_directions, request.sun_subdivision);
+  Columns cols;
+  cols.K = out.patches.size();
+  cols.B = out.sun_bins.size();
+  cols.col_ground = cols.K;
+  cols.col_sun = cols.K + 1;
+  cols.outside = cols.K + 1 + cols.B;
+
+  // ---- exterior: solved once per scene (solveExterior), whatever the windows let in ----
+  const bool has_exterior = mesh.count(Role::Exterior) > 0;
+  std::shared_ptr<ExteriorSolution> exterior = request.exterior ? request.exterior : std::make_shared<ExteriorSolution>();
+  if (has_exterior && !exterior->solved) {
+    solveExterior(workers, mesh, solve, out.patches, out.sun_bins, orientation, *exterior, progress);
+    out.hemicubes += exterior->hemicubes;  // drawn for this set; the others reuse them
+    out.projections += exterior->projections;
+  }
+  record("exterior");
+
+  // The interior's sources: the outside columns, then each exterior patch (unit luminance).
+  cols.ext_first = cols.outside;
+  cols.n_ext = has_exterior ? exterior->patches : 0;
+  cols.S = cols.outside + cols.n_ext;
+  const InteriorInputs in{mesh, cols, has_exterior ? exterior.get() : nullptr};
+
+  TransitionOptics optics(scene, solve.fresnel, request.surface_states);
+  const CellColumns cell_columns(out.patches, int(cols.col_ground), orientation);
+  WindowLight light;
+  light.direct_in.assign(mesh.elements.size() * cols.S, 0.0f);
+  transferColumns(workers, in, solve, optics, cell_columns, orientation, out.sun_bins, light, out.hemicubes, progress);
+  record("window transfer");
+  sunBeamColumns(workers, solve, optics, orientation, out.sun_bins, cols, light.direct_in, out.projections, progress);
+  record("sun beams");
+  const std::vector<float> exitance = interiorExitance(workers, in, solve, optics, light, out.hemicubes, progress);
   record("interior interreflection");
 
   // ---- views: their fisheyes' coefficients ----
   if (!request.views.empty()) {
     progress.begin("views", double(request.views.size()));
-    const ViewSources view_sources{items, optics, orientation, {K, B}, exitance, has_exterior ? exterior.get() : nullptr,
-                                   request.sun_directions, request.outdoor_view};
+    const ViewSources view_sources{items, optics, orientation, {cols.K, cols.B}, exitance,
+                                   has_exterior ? exterior.get() : nullptr, request.sun_directions,
+                                   request.outdoor_view};
     for (const ViewCamera& v : request.views) {
       out.views.push_back(computeViewCoefficients(view_sources, v, request.view_size));
       out.hemicubes += 2;
@@ -552,154 +873,25 @@ Coefficients computeCoefficients(const Scene& scene_in, const std::vector<Sensor
   // ---- sensors ----
   out.sensors = sensors.size();
   const size_t H = request.sun_directions.size();
-  out.sky.assign(sensors.size() * K, 0.0f);
+  out.sky.assign(sensors.size() * cols.K, 0.0f);
   out.ground.assign(sensors.size(), 0.0f);
-  out.sun.assign(sensors.size() * B, 0.0f);
+  out.sun.assign(sensors.size() * cols.B, 0.0f);
   out.direct.assign(sensors.size() * H, 0.0f);
-  {
-    const HemicubeLayout layout(solve.sensor_hemicube);
-    HemicubeIntegrator integrator(layout, items,
-                                  measuringOptions(solve.solver.hybrid, solve.sensor_exact));
-    std::vector<uint32_t> ids, beyond, fine_beyond;
-    RefinedCells fine;
-    std::vector<double> e(S);
-    std::vector<double> factor(mesh.elements.size(), -1.0);
-    std::vector<glm::dvec3> sun_scene;
-    for (const auto& d : request.sun_directions) sun_scene.push_back(orientation.toScene(d));
-    const DrawSet beyond_draw{roleBit(Role::Exterior), roleBit(Role::Interior)};
-    progress.begin("sensors", double(sensors.size()));
-    for (size_t si = 0; si < sensors.size(); ++si) {
-      const Sensor& sensor = sensors[si];
-      const Frame frame = Frame::fromNormal(sensor.direction);
-      items.renderHemicube(layout, sensor.position, frame, sensorDrawSet(), ids);
-      ++out.hemicubes;
-      bool through = false;
-      for (uint32_t id : ids) through = through || (items.isElement(id) && isTransition(mesh.elements[id - 1].role));
-      out.surroundings.push_back(surroundingsOf(items, layout, ids, sensor.position));
-      const bool outdoors = out.surroundings.back().outdoors();
-      // The same fine cells as a point-in-time solve's sensors, where thin occluders stand in
-      // front of the windows; looked beyond with the same fine cells.
-      refineOverTransitions(items, layout, sensor.position, frame, kSensorRefinement,
-                            sensorDrawSet(), fine);
-      beyond.clear();
-      if (through || !fine.empty()) {
-        items.renderHemicube(layout, sensor.position, frame, beyond_draw, beyond);
-        ++out.hemicubes;
-      }
-      if (!fine.empty()) items.renderViews(fine.views, fine.width, fine.height, beyond_draw, fine_beyond);
-      // The source seen along world direction d past the transitions (`id_beyond`; or,
-      // outdoors, directly): the sky patch, the ground or an exterior patch; -1 for nothing that
-      // carries daylight.
-      // `cell`: the coarse cell d runs through (its column from the frame's table), or -1.
-      const std::vector<int>& sky_of_cell = cell_columns.table(frame, layout);
-      auto outsideSource = [&](const glm::dvec3& d, uint32_t id_beyond, int cell) -> int {
-        if (id_beyond == 0) return cell >= 0 ? sky_of_cell[size_t(cell)] : cell_columns.at(d);
-        if (!items.isElement(id_beyond)) return -1;
-        const Element& k = mesh.elements[id_beyond - 1];
-        if (k.role != Role::Exterior || glm::dot(k.normal, sensor.position - k.centroid) <= 0) return -1;
-        return extSource(id_beyond - 1);
-      };
-      // Per cell (item `id` seen along d, `id_beyond` past it): the source and the weight
-      // (pi x transmittance) a unit of its luminance gives.
-      auto cellSource = [&](uint32_t id, const glm::dvec3& d, uint32_t id_beyond, int cell, double& weight) -> int {
-        if (id == 0) {
-          weight = kPiValue;
-          return outdoors && request.outdoor_view ? outsideSource(d, 0, cell) : -1;
-        }
-        if (!items.isElement(id)) return -1;
-        const Element& k = mesh.elements[id - 1];
-        if (isTransition(k.role)) {
-          weight = kPiValue * photopic(optics.transmittance(k, std::abs(glm::dot(d, k.normal))));
-          return outsideSource(d, id_beyond, cell);
-        }
-        if (k.role == Role::Exterior && outdoors && request.outdoor_view) {
-          weight = kPiValue;
-          return extSource(id - 1);
-        }
-        return -1;
-      };
-      auto beyondOf = [&](size_t c) { return beyond.empty() ? 0u : beyond[c]; };
-      std::fill(e.begin(), e.end(), 0.0);
-      glm::dvec3 empty;
-      const auto& shares = integrator.integrate(ids, sensor.position, frame, sensorSources(outdoors),
-                                                nullptr, &empty, &fine, nullptr);
-      std::vector<uint32_t> marked;
-      for (const HemicubeShare& s : shares) {
-        const Element& k = mesh.elements[s.element];
-        if (k.role == Role::Interior || optics.closedShade(k)) {
-          // A room surface (or a closed shade): its exitance per source, weighted by the form
-          // factor.
-          const double f = s.value.x;
-          const float* m = &exitance[size_t(s.element) * outside];
-          for (size_t src = 0; src < outside; ++src) e[src] += f * m[src];
-        } else if (s.ray_cell < 0) {
-          factor[s.element] = s.scalar;
-          marked.push_back(s.element);
-        } else {
-          double weight = 0;
-          const size_t c = size_t(s.ray_cell);
-          const int src = cellSource(ids[c], frame.toWorld(layout.localDirection(c)), beyondOf(c), int(c), weight);
-          if (src >= 0) e[size_t(src)] += weight * s.scalar;
-        }
-      }
-      // What each cell (or, where refined, each fine cell) shows, times its element's factor.
-      auto addCell = [&](uint32_t id, const glm::dvec3& d, uint32_t id_beyond, int cell, double dff) {
-        double f = 1;
-        if (id != 0) {
-          if (!items.isElement(id) || factor[id - 1] < 0) return;
-          f = factor[id - 1];
-        } else if (!outdoors || !request.outdoor_view) {
-          return;
-        }
-        double weight = 0;
-        const int src = cellSource(id, d, id_beyond, cell, weight);
-        if (src >= 0) e[size_t(src)] += weight * dff * f;
-      };
-      for (size_t c = 0; c < ids.size(); ++c) {
-        if (fine.refined(uint32_t(c))) continue;
-        addCell(ids[c], frame.toWorld(layout.localDirection(c)), beyondOf(c), int(c), layout.deltaFormFactor(c));
-      }
-      for (size_t q = 0; q < fine.ids.size(); ++q) {
-        addCell(fine.ids[q], frame.toWorld(fine.dir[q]), fine_beyond[fine.pixel[q]], -1, fine.dff[q]);
-      }
-      for (uint32_t j : marked) factor[j] = -1;
-      // Resolve the exterior's patches into the outside columns.
-      for (size_t q = 0; q < n_ext; ++q) {
-        const double via = e[ext_first + q];
-        if (via == 0) continue;
-        for (size_t k = 0; k < outside; ++k) e[k] += via * ext_exitance[q * outside + k] / kPiValue;
-      }
-      for (size_t k = 0; k < K; ++k) out.sky[si * K + k] = float(e[k]);
-      out.ground[si] = float(e[col_ground]);
-      for (size_t b = 0; b < B; ++b) out.sun[si * B + b] = float(e[col_sun + b]);
-      // The beam on the sensor for every hour's sun: what its hemicube sees in that direction.
-      for (size_t h = 0; h < H; ++h) {
-        const glm::dvec3 d = sun_scene[h];
-        const double cos_s = glm::dot(d, sensor.direction);
-        if (cos_s <= 0) continue;
-        const glm::dvec3 local = frame.toLocal(d);
-        const int c = layout.cellOf(local);
-        if (c < 0) continue;
-        // A point's view of the sun: the fine cell where the cell was refined (a blind's slat).
-        uint32_t id = ids[size_t(c)], id_beyond = beyondOf(size_t(c));
-        if (fine.refined(uint32_t(c))) {
-          const uint32_t q = fine.first[size_t(c)] + uint32_t(layout.subCellOf(local, fine.k));
-          id = fine.ids[q];
-          id_beyond = fine_beyond[fine.pixel[q]];
-        }
-        double t = 0;
-        if (id == 0) {
-          t = outdoors && request.outdoor_view ? 1.0 : 0.0;
-        } else if (items.isElement(id) && isTransition(mesh.elements[id - 1].role) && id_beyond == 0) {
-          const Element& w = mesh.elements[id - 1];
-          t = photopic(optics.transmittance(w, std::abs(glm::dot(d, w.normal))));
-        }
-        out.direct[si * H + h] = float(cos_s * t);
-      }
-      progress.update(double(si + 1));
-    }
-    progress.end(std::to_string(sensors.size()) + " points");
+  out.surroundings.assign(sensors.size(), SensorSurroundings{});
+  std::vector<glm::dvec3> sun_scene;
+  for (const auto& d : request.sun_directions) sun_scene.push_back(orientation.toScene(d));
+  const SensorCoefficients::Shared shared{in, request, exitance, sun_scene};
+  std::vector<std::unique_ptr<SensorCoefficients>> meters;
+  for (int k = 0; k < workers.size(); ++k) {
+    meters.push_back(std::make_unique<SensorCoefficients>(workers.items(k), shared, optics, cell_columns));
   }
+  std::vector<size_t> drawn(sensors.size(), 0);
+  progress.begin("sensors", double(sensors.size()));
+  workers.forEach(
+      sensors.size(), [&](int k, size_t si) { drawn[si] = meters[size_t(k)]->measure(sensors[si], si, out); },
+      [&](size_t done) { progress.update(double(done)); });
+  for (size_t d : drawn) out.hemicubes += d;
+  progress.end(std::to_string(sensors.size()) + " points");
   record("sensors");
   return out;
 }

@@ -11,6 +11,7 @@
 // direct beam of the sun on a sensor is not binned: it is looked up for every hour's exact sun
 // direction in the sensor's own hemicube.
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "annual/view_coefficients.h"
@@ -75,6 +76,7 @@ struct Coefficients {
   std::vector<StageTime> timings;
   size_t elements = 0, window_elements = 0, hemicubes = 0, projections = 0;
   gl::ContextInfo gl;
+  std::vector<std::string> warnings;  // for stderr and summary.json (fewer GL workers than asked)
 };
 
 Coefficients computeCoefficients(const Scene& scene, const std::vector<Sensor>& sensors,

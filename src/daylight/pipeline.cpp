@@ -13,6 +13,7 @@
 #include "daylight/window_transfer.h"
 #include "io/pts.h"
 #include "radiosity/item_scene.h"
+#include "radiosity/item_workers.h"
 #include "scene/gltf_loader.h"
 #include "scene/orientation.h"
 #include "scene/transition_check.h"
@@ -50,6 +51,41 @@ void giveShadesTheirReflectance(Mesh& mesh, const Scene& scene, const std::vecto
     e.reflectance = glm::dvec3(shaded ? scene.shade_groups[size_t(scene.surfaces[e.surface].shade_group)].reflectance : 0.0);
     e.exitance_emitted = glm::dvec3(0);
   }
+}
+
+// Every sensor's reading, each worker with its own meter and its own copies of the optics'
+// and the sky's caches.
+void measureSensors(ItemWorkers& workers, const SolveRequest& request, const TransitionOptics& optics,
+                    const OutsideLuminance& outside, bool light_outside, const SunBeam* sun, SolveResult& result,
+                    Progress& progress) {
+  struct Worker {
+    TransitionOptics optics;
+    OutsideLuminance outside;
+    SensorMeter meter;
+    DaylightView view;
+    Worker(ItemScene& items, const TransitionOptics& o, const OutsideLuminance& l, const SolveRequest& request,
+           const std::vector<glm::dvec3>& exitance, const SunBeam* sun)
+        : optics(o),
+          outside(l),
+          meter(items, request.sensor_hemicube, request.solver.hybrid, request.sensor_exact),
+          view(items, outside, optics, exitance, sun) {}
+  };
+  std::vector<std::unique_ptr<Worker>> per_worker;
+  for (int k = 0; k < workers.size(); ++k) {
+    per_worker.push_back(std::make_unique<Worker>(workers.items(k), optics, outside, request, result.exitance, sun));
+  }
+  progress.begin("sensors", double(result.sensors.size()));
+  result.readings.assign(result.sensors.size(), SensorReading{});
+  workers.forEach(
+      result.sensors.size(),
+      [&](int k, size_t i) {
+        Worker& w = *per_worker[size_t(k)];
+        SensorReading reading = w.meter.measure(result.sensors[i], result.exitance, light_outside ? &w.view : nullptr);
+        reading.status = classifySensor(result.sensors[i], reading.where, result.model);
+        result.readings[i] = reading;
+      },
+      [&](size_t done) { progress.update(double(done)); });
+  progress.end(std::to_string(result.sensors.size()) + " points");
 }
 
 }  // namespace
@@ -149,6 +185,8 @@ SolveResult solveScene(Scene scene_in, const SolveRequest& request, Progress& pr
   result.gl = context->info();
   result.context = context;
   ItemScene items(*context, scene, mesh);
+  ItemWorkers workers(items, *context, scene, request.threads > 0 ? request.threads : defaultWorkerCount());
+  if (!workers.startWarning().empty()) result.warnings.push_back(workers.startWarning());
   record("gl");
 
   const Orientation orientation(request.north);
@@ -164,7 +202,10 @@ SolveResult solveScene(Scene scene_in, const SolveRequest& request, Progress& pr
   result.projections += shineOnExterior(items, result.daylight, orientation, exterior, projection,
                                         &progress);
   record("exterior direct");
-  if (mesh.count(Role::Exterior) > 0) result.exterior = exterior.solve();
+  if (mesh.count(Role::Exterior) > 0) {
+    exterior.prepareRows(workers);
+    result.exterior = exterior.solve();
+  }
   record("exterior interreflection");
   std::vector<glm::dvec3> exitance(mesh.elements.size(), glm::dvec3(0));
   std::vector<glm::dvec3> irradiance(mesh.elements.size(), glm::dvec3(0));
@@ -188,7 +229,7 @@ SolveResult solveScene(Scene scene_in, const SolveRequest& request, Progress& pr
   const bool light_outside = daylit || result.exterior.injected > 0;
   if (transitions && light_outside) {
     const auto stats = transferThroughWindows(
-        items, outside, optics, exitance, interior,
+        workers, outside, optics, exitance, interior,
         request.window_hemicube > 0 ? request.window_hemicube : request.solver.hemicube, &progress,
         &sun_on_shades);
     result.window_elements = stats.elements;
@@ -210,6 +251,7 @@ SolveResult solveScene(Scene scene_in, const SolveRequest& request, Progress& pr
     progress.end();
   }
   record("sun");
+  interior.prepareRows(workers);
   result.interior = interior.solve();
   // What is left unshot is put back as an ambient term rather than lost (the solve stops with
   // up to --tolerance of the flux unshot, which would read about that much low).
@@ -225,21 +267,13 @@ SolveResult solveScene(Scene scene_in, const SolveRequest& request, Progress& pr
   result.irradiance = irradiance;
 
   if (!result.sensors.empty()) {
-    progress.begin("sensors", double(result.sensors.size()));
-    SensorMeter meter(items, request.sensor_hemicube, request.solver.hybrid, request.sensor_exact);
-    DaylightView view(items, outside, optics, result.exitance, sun.get());
+    measureSensors(workers, request, optics, outside, light_outside, sun.get(), result, progress);
     std::vector<SensorStatus> status;
     std::vector<SensorSurroundings> where;
-    for (size_t i = 0; i < result.sensors.size(); ++i) {
-      SensorReading reading = meter.measure(result.sensors[i], result.exitance,
-                                            light_outside ? &view : nullptr);
-      reading.status = classifySensor(result.sensors[i], reading.where, result.model);
-      status.push_back(reading.status);
-      where.push_back(reading.where);
-      result.readings.push_back(reading);
-      progress.update(double(i + 1));
+    for (const SensorReading& r : result.readings) {
+      status.push_back(r.status);
+      where.push_back(r.where);
     }
-    progress.end(std::to_string(result.sensors.size()) + " points");
     const auto flagged = flaggedSensorWarnings(result.scene, result.sensors, where, status);
     for (const auto& w : flagged) {
       if (request.strict) throw InputError(result.scene.file, "", w + " (an error with --strict)");

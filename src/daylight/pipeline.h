@@ -41,6 +41,9 @@ struct SolveRequest {
   double projection_cells = 10;     // projection cells per element edge
   FresnelModel fresnel = FresnelModel::Exact;
   gl::Backend backend = gl::Backend::Auto;
+  // Item buffers drawn on this many threads, each with its own context (--threads; 0: the
+  // machine's cores, at most 8). Results do not depend on it.
+  int threads = 0;
   std::string sensors_file;         // --sensors
   std::optional<GridSpec> grid;     // --grid
   // The model as given: its length unit (metres per unit, --units) and which axis is up

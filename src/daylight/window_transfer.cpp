@@ -1,5 +1,8 @@
 #include "daylight/window_transfer.h"
 
+#include <algorithm>
+#include <memory>
+
 namespace dayflux {
 
 Frame outwardFrame(const Frame& inward) {
@@ -32,13 +35,13 @@ glm::dvec3 throughShade(const Element& w, const Frame& out, const HemicubeLayout
 
 }  // namespace
 
-WindowTransferStats transferThroughWindows(ItemScene& items, OutsideLuminance& outside,
-                                           TransitionOptics& optics,
+WindowTransferStats transferThroughWindows(ItemWorkers& workers, const OutsideLuminance& outside,
+                                           const TransitionOptics& optics,
                                            const std::vector<glm::dvec3>& exterior_exitance,
                                            RadiositySolver& interior, int resolution,
                                            Progress* progress, const SunOnShades* sun) {
   WindowTransferStats stats;
-  const Mesh& mesh = items.mesh();
+  const Mesh& mesh = workers.items(0).mesh();
   // Gathering outside may use a coarser hemicube than the interior shot: each inward cell
   // takes the outward cell that holds its reversed direction.
   const HemicubeLayout layout(resolution);
@@ -56,52 +59,91 @@ WindowTransferStats transferThroughWindows(ItemScene& items, OutsideLuminance& o
   for (uint32_t j = 0; j < mesh.elements.size(); ++j) {
     if (isTransition(mesh.elements[j].role)) transitions.push_back(j);
   }
-  if (progress) progress->begin("window transfer", double(transitions.size()));
-  std::vector<uint32_t> ids;
-  std::vector<glm::dvec3> gathered(layout.cellCount()), weights(inward.cellCount());
-  for (size_t n = 0; n < transitions.size(); ++n) {
-    const Element& w = mesh.elements[transitions[n]];
+  // Each worker gathers and measures its elements' shots with its own caches; the shots are
+  // then taken in element order, so the solve's sums do not depend on who drew what.
+  struct Worker {
+    OutsideLuminance outside;
+    TransitionOptics optics;
+    HemicubeIntegrator integrator;
+    std::vector<uint32_t> ids, ids_in;
+    std::vector<glm::dvec3> gathered, weights;
+  };
+  std::vector<std::unique_ptr<Worker>> per_worker;
+  for (int k = 0; k < workers.size(); ++k) {
+    per_worker.push_back(std::make_unique<Worker>(
+        Worker{outside, optics, HemicubeIntegrator(inward, workers.items(k), interior.options().hybrid), {}, {},
+               std::vector<glm::dvec3>(layout.cellCount()), std::vector<glm::dvec3>(inward.cellCount())}));
+  }
+  struct Transfer {
+    bool shaded = false, shoots = false;
+    glm::dvec3 emitted{0};  // a closed shade's Lambertian flux
+    RadiositySolver::DirectionalShot shot;
+  };
+  auto gatherAndMeasure = [&](int k, uint32_t element) {
+    Worker& wk = *per_worker[size_t(k)];
+    ItemScene& items = workers.items(k);
+    const Element& w = mesh.elements[element];
     const Frame in = Frame::fromNormal(w.normal);
     const Frame out = outwardFrame(in);
     const glm::dvec3 eye_out = w.centroid + items.eyeOffset() * out.n;
-    items.renderHemicube(layout, eye_out, out, out_draw, ids);
-    const std::vector<float>& sky = outside.cellTable(out, layout);
-    for (size_t c = 0; c < ids.size(); ++c) {
-      const uint32_t id = ids[c];
+    items.renderHemicube(layout, eye_out, out, out_draw, wk.ids);
+    const std::vector<float>& sky = wk.outside.cellTable(out, layout);
+    for (size_t c = 0; c < wk.ids.size(); ++c) {
+      const uint32_t id = wk.ids[c];
       if (id == 0) {
-        gathered[c] = glm::dvec3(sky[c]);
+        wk.gathered[c] = glm::dvec3(sky[c]);
       } else if (items.isElement(id)) {
         // Exterior element: Lambertian, seen from its front or not at all.
-        const Element& k = mesh.elements[id - 1];
-        gathered[c] = glm::dot(k.normal, eye_out - k.centroid) > 0
-                          ? exterior_exitance[id - 1] / kPiValue
-                          : glm::dvec3(0);
+        const Element& e = mesh.elements[id - 1];
+        wk.gathered[c] = glm::dot(e.normal, eye_out - e.centroid) > 0 ? exterior_exitance[id - 1] / kPiValue
+                                                                       : glm::dvec3(0);
       } else {
-        gathered[c] = glm::dvec3(0);
+        wk.gathered[c] = glm::dvec3(0);
       }
     }
     // Reversed: the inward cell c carries what the outward mirrored cell gathered, through the
     // glass at that cell's angle. Flux into a cell is pi L T A dF.
-    const std::vector<glm::dvec3>& t = optics.cellTable(w, inward);
+    const std::vector<glm::dvec3>& t = wk.optics.cellTable(w, inward);
     bool any = false;
-    for (size_t c = 0; c < weights.size(); ++c) {
-      weights[c] = kPiValue * w.area * gathered[outward_cell[c]] * t[c];
-      any = any || weights[c].x > 0 || weights[c].y > 0 || weights[c].z > 0;
+    for (size_t c = 0; c < wk.weights.size(); ++c) {
+      wk.weights[c] = kPiValue * w.area * wk.gathered[outward_cell[c]] * t[c];
+      any = any || wk.weights[c].x > 0 || wk.weights[c].y > 0 || wk.weights[c].z > 0;
     }
-    stats.hemicubes += 1;
-    if (optics.state(w) == TransitionState::Shaded) {
-      const glm::dvec3 flux = throughShade(w, out, layout, ids, inward, weights, optics, sun);
-      const double before = interior.injectedFlux();
-      interior.addEmitted(transitions[n], flux);
-      stats.transmitted += interior.injectedFlux() - before;
+    Transfer transfer;
+    if (wk.optics.state(w) == TransitionState::Shaded) {
+      transfer.shaded = true;
+      transfer.emitted = throughShade(w, out, layout, wk.ids, inward, wk.weights, wk.optics, sun);
     } else if (any) {
-      const double before = interior.injectedFlux();
-      interior.shootDirectional(w.centroid, in, weights);
-      stats.transmitted += interior.injectedFlux() - before;
-      stats.hemicubes += 1;
+      transfer.shoots = true;
+      transfer.shot = interior.measureDirectional(items, wk.integrator, wk.ids_in, w.centroid, in, wk.weights);
     }
-    ++stats.elements;
-    if (progress) progress->update(double(n + 1));
+    return transfer;
+  };
+  if (progress) progress->begin("window transfer", double(transitions.size()));
+  // In batches, to bound the memory the measured shots hold.
+  const size_t batch = size_t(16) * size_t(workers.size());
+  std::vector<Transfer> transfers;
+  for (size_t first = 0; first < transitions.size(); first += batch) {
+    const size_t n = std::min(batch, transitions.size() - first);
+    transfers.assign(n, Transfer{});
+    workers.forEach(
+        n, [&](int k, size_t i) { transfers[i] = gatherAndMeasure(k, transitions[first + i]); },
+        [&](size_t done) {
+          if (progress) progress->update(double(first + done));
+        });
+    for (size_t i = 0; i < n; ++i) {
+      const Transfer& t = transfers[i];
+      stats.hemicubes += 1;
+      const double before = interior.injectedFlux();
+      if (t.shaded) {
+        interior.addEmitted(transitions[first + i], t.emitted);
+      } else if (t.shoots) {
+        interior.takeDirectional(t.shot);
+        stats.hemicubes += 1;
+      }
+      stats.transmitted += interior.injectedFlux() - before;
+      ++stats.elements;
+    }
   }
   if (progress) progress->end(std::to_string(stats.elements) + " elements");
   return stats;

@@ -10,6 +10,7 @@
 #include "core/progress.h"
 #include "daylight/outside_luminance.h"
 #include "daylight/transition_optics.h"
+#include "radiosity/item_workers.h"
 #include "radiosity/solver.h"
 
 namespace dayflux {
@@ -31,8 +32,9 @@ struct SunOnShades {
 // transition element whose shade is closed (optics.state(e) == Shaded, scene.h's ShadeGroup)
 // emits tau of everything its glazing lets through, the sun's beam included, as a Lambertian
 // source of the interior instead of shooting it along directions.
-WindowTransferStats transferThroughWindows(ItemScene& items, OutsideLuminance& outside,
-                                           TransitionOptics& optics,
+// The elements' hemicubes are drawn on `workers`; the result does not depend on how many.
+WindowTransferStats transferThroughWindows(ItemWorkers& workers, const OutsideLuminance& outside,
+                                           const TransitionOptics& optics,
                                            const std::vector<glm::dvec3>& exterior_exitance,
                                            RadiositySolver& interior, int resolution,
                                            Progress* progress, const SunOnShades* sun = nullptr);

@@ -1,6 +1,8 @@
 #include "radiosity/solver.h"
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "core/error.h"
 
@@ -81,14 +83,6 @@ glm::dvec3 RadiositySolver::ambientIrradiance(RoleMask sinks) const {
   return ambient;
 }
 
-void RadiositySolver::render(const glm::dvec3& eye_on_surface, const glm::dvec3& normal,
-                             glm::dvec3& eye, Frame& frame) {
-  frame = Frame::fromNormal(normal);
-  eye = eye_on_surface + scene_.eyeOffset() * frame.n;
-  scene_.renderHemicube(layout_, eye, frame, draw_, ids_);
-  ++stats_.hemicubes;
-}
-
 void RadiositySolver::shootPatch(uint32_t p) {
   const Patch& patch = patches_[p];
   glm::dvec3 flux(0);
@@ -99,13 +93,8 @@ void RadiositySolver::shootPatch(uint32_t p) {
   patch_unshot_[p] = 0;
   if (photopic(flux) <= 0) return;
   if (!row_kept_[p]) {
-    glm::dvec3 eye;
-    Frame frame;
-    render(patch.centroid, patch.normal, eye, frame);
-    const auto& shares = integrator_.integrate(ids_, eye, frame, receivers_, nullptr);
-    std::vector<RowEntry> row;
-    row.reserve(shares.size());
-    for (const HemicubeShare& s : shares) row.push_back({s.element, float(s.value.x)});
+    std::vector<RowEntry> row = rowOf(p, scene_, integrator_, ids_);
+    ++stats_.hemicubes;
     const size_t bytes = row.size() * sizeof(RowEntry);
     if (row_bytes_ + bytes <= options_.row_cache_bytes) {
       rows_[p] = std::move(row);
@@ -135,20 +124,91 @@ void RadiositySolver::shootPatch(uint32_t p) {
 
 void RadiositySolver::shootDirectional(const glm::dvec3& eye_on_surface, const Frame& frame,
                                        const std::vector<glm::dvec3>& weights) {
+  takeDirectional(measureDirectional(scene_, integrator_, ids_, eye_on_surface, frame, weights));
+}
+
+RadiositySolver::DirectionalShot RadiositySolver::measureDirectional(ItemScene& scene, HemicubeIntegrator& integrator,
+                                                                     std::vector<uint32_t>& ids,
+                                                                     const glm::dvec3& eye_on_surface,
+                                                                     const Frame& frame,
+                                                                     const std::vector<glm::dvec3>& weights) const {
   DAYFLUX_CHECK_EQ(weights.size(), layout_.cellCount());
-  const glm::dvec3 eye = eye_on_surface + scene_.eyeOffset() * frame.n;
-  scene_.renderHemicube(layout_, eye, frame, draw_, ids_);
-  ++stats_.hemicubes;
-  glm::dvec3 total(0);
-  for (size_t c = 0; c < weights.size(); ++c) total += weights[c] * layout_.deltaFormFactor(c);
-  injected_ += total;
-  glm::dvec3 delivered(0);
-  for (const HemicubeShare& s : integrator_.integrate(ids_, eye, frame, receivers_, &weights)) {
-    receive(s.element, s.value);
-    delivered += s.value;
+  const glm::dvec3 eye = eye_on_surface + scene.eyeOffset() * frame.n;
+  scene.renderHemicube(layout_, eye, frame, draw_, ids);
+  DirectionalShot shot;
+  for (size_t c = 0; c < weights.size(); ++c) shot.total += weights[c] * layout_.deltaFormFactor(c);
+  for (const HemicubeShare& s : integrator.integrate(ids, eye, frame, receivers_, &weights)) {
+    shot.received.emplace_back(s.element, s.value);
   }
-  escaped_ += total - delivered;
+  return shot;
+}
+
+void RadiositySolver::takeDirectional(const DirectionalShot& shot) {
+  ++stats_.hemicubes;
+  injected_ += shot.total;
+  glm::dvec3 delivered(0);
+  for (const auto& [element, flux] : shot.received) {
+    receive(element, flux);
+    delivered += flux;
+  }
+  escaped_ += shot.total - delivered;
   ++stats_.shots;
+}
+
+std::vector<RadiositySolver::RowEntry> RadiositySolver::rowOf(uint32_t p, ItemScene& scene,
+                                                              HemicubeIntegrator& integrator,
+                                                              std::vector<uint32_t>& ids) const {
+  const Patch& patch = patches_[p];
+  const Frame frame = Frame::fromNormal(patch.normal);
+  const glm::dvec3 eye = patch.centroid + scene.eyeOffset() * frame.n;
+  scene.renderHemicube(layout_, eye, frame, draw_, ids);
+  const auto& shares = integrator.integrate(ids, eye, frame, receivers_, nullptr);
+  std::vector<RowEntry> row;
+  row.reserve(shares.size());
+  for (const HemicubeShare& s : shares) row.push_back({s.element, float(s.value.x)});
+  return row;
+}
+
+void RadiositySolver::prepareRows(ItemWorkers& workers) {
+  std::vector<uint32_t> wanted;
+  for (uint32_t p = 0; p < patches_.size(); ++p) {
+    if (row_kept_[p]) continue;
+    bool shoots = false;
+    for (uint32_t j = patches_[p].first_element; j < patches_[p].first_element + patches_[p].element_count; ++j) {
+      const Element& e = elements_[j];
+      shoots = shoots || (receives(j) && (photopic(e.reflectance) > 0 || photopic(e.exitance_emitted) > 0 ||
+                                          photopic(unshot_[j]) > 0));
+    }
+    if (shoots) wanted.push_back(p);
+  }
+  struct Worker {
+    HemicubeIntegrator integrator;
+    std::vector<uint32_t> ids;
+  };
+  std::vector<std::unique_ptr<Worker>> per_worker;
+  for (int k = 0; k < workers.size(); ++k) {
+    per_worker.push_back(std::make_unique<Worker>(Worker{HemicubeIntegrator(layout_, workers.items(k), options_.hybrid), {}}));
+  }
+  // In batches, so that the budget is checked in patch order as shootPatch would.
+  const size_t batch = size_t(16) * size_t(workers.size());
+  std::vector<std::vector<RowEntry>> rows;
+  for (size_t first = 0; first < wanted.size(); first += batch) {
+    const size_t n = std::min(batch, wanted.size() - first);
+    rows.assign(n, {});
+    workers.forEach(n, [&](int k, size_t i) {
+      Worker& w = *per_worker[size_t(k)];
+      rows[i] = rowOf(wanted[first + i], workers.items(k), w.integrator, w.ids);
+    });
+    for (size_t i = 0; i < n; ++i) {
+      const size_t bytes = rows[i].size() * sizeof(RowEntry);
+      if (row_bytes_ + bytes > options_.row_cache_bytes) return;
+      const uint32_t p = wanted[first + i];
+      rows_[p] = std::move(rows[i]);
+      row_kept_[p] = 1;
+      row_bytes_ += bytes;
+      ++stats_.hemicubes;
+    }
+  }
 }
 
 std::vector<HemicubeShare> RadiositySolver::formFactorsFrom(const glm::dvec3& eye_on_surface,

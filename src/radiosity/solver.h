@@ -13,6 +13,7 @@
 #include "core/progress.h"
 #include "radiosity/hemicube_integrator.h"
 #include "radiosity/item_scene.h"
+#include "radiosity/item_workers.h"
 
 namespace dayflux {
 
@@ -56,6 +57,20 @@ class RadiositySolver {
   // `weights` (for a window element: its directional luminance). Counts as injected flux.
   void shootDirectional(const glm::dvec3& eye, const Frame& frame,
                         const std::vector<glm::dvec3>& weights);
+  // The same shot in two halves, so that many can be drawn at once (ItemWorkers) and taken in
+  // a fixed order: measuring draws with any copy of the item scene and changes nothing here;
+  // taking it delivers the flux. `integrator` must be made for `scene` and layout().
+  struct DirectionalShot {
+    glm::dvec3 total{0};  // the flux sent, delivered or not
+    std::vector<std::pair<uint32_t, glm::dvec3>> received;
+  };
+  DirectionalShot measureDirectional(ItemScene& scene, HemicubeIntegrator& integrator, std::vector<uint32_t>& ids,
+                                     const glm::dvec3& eye, const Frame& frame,
+                                     const std::vector<glm::dvec3>& weights) const;
+  void takeDirectional(const DirectionalShot& shot);
+  // Draws, on the workers, the form-factor rows of every patch that may shoot (a receiver that
+  // reflects or emits), within the row memory budget, so that solve() draws none itself.
+  void prepareRows(ItemWorkers& workers);
 
   // Shoots until converged; returns the statistics of the whole solve.
   SolverStats solve();
@@ -76,6 +91,7 @@ class RadiositySolver {
   // what is put back is exactly what was left unshot, absorbed or let out.
   glm::dvec3 ambientIrradiance(RoleMask sinks) const;
   const HemicubeLayout& layout() const { return layout_; }
+  const SolverOptions& options() const { return options_; }
 
   // Form factors from a point on a surface (lifted off it like a shooter) to every receiving
   // element, as the solver uses them (tests, the viewer's teaching mode).
@@ -93,8 +109,8 @@ class RadiositySolver {
   };
   void beginSolve();
   void shootPatch(uint32_t p);
-  void render(const glm::dvec3& eye_on_surface, const glm::dvec3& normal, glm::dvec3& eye,
-              Frame& frame);
+  std::vector<RowEntry> rowOf(uint32_t p, ItemScene& scene, HemicubeIntegrator& integrator,
+                              std::vector<uint32_t>& ids) const;
   void receive(uint32_t j, const glm::dvec3& flux);
 
   ItemScene& scene_;

@@ -99,6 +99,7 @@ TEST_CASE("cli: dayflux solve --help lists solve's options only, grouped, with u
   CHECK_FALSE(has(annual.out, "--shade GROUP"));  // solve's: annual operates the shades itself
   CHECK(has(annual.out, "--view"));                // annual judges views for glare every hour
   CHECK(has(annual.out, "--glare-fisheye PIXELS"));
+  CHECK(has(annual.out, "--threads N"));
 
   const auto check = runDayflux({"check", "-h"});
   CHECK(check.status == 0);
@@ -176,6 +177,15 @@ TEST_CASE("cli: the new options fill the request") {
   CHECK(c.check.request.strict);
   CHECK(c.check.quiet);
   CHECK(has(refusal({"check", kBox, "--out", "o"}), "option --out: is for dayflux solve and annual"));
+
+  // --threads: how many GL workers draw; 0 is the machine's choice.
+  CHECK(cli::parseArguments({"solve", kBox, "--out", "o"}).solve.request.threads == 0);
+  CHECK(cli::parseArguments({"solve", kBox, "--threads", "3", "--out", "o"}).solve.request.threads == 3);
+  CHECK(cli::parseArguments({"annual", kBox, "--epw", "w", "--threads", "1", "--out", "o"}).annual.request.solve.threads == 1);
+  for (const char* bad : {"-1", "65", "two"}) {
+    CAPTURE(bad);
+    CHECK(has(refusal({"solve", kBox, "--threads", bad, "--out", "o"}), "option --threads"));
+  }
 }
 
 TEST_CASE("cli: a mistyped option is named with the nearest known one") {

@@ -73,7 +73,9 @@ void TeachingSolve::start(gl::Context& context, Progress& progress) {
   outside_ = std::make_unique<OutsideLuminance>(daylight_, orientation_);
   const bool light_outside = daylit || exterior_stats.injected > 0;
   if (transitions && light_outside) {
-    transferThroughWindows(*items_, *outside_, *optics_, exterior_exitance_, *interior_,
+    // On the viewer's own context only: the teaching solve is stepped in the window's thread.
+    ItemWorkers one(*items_, context, scene_, 1);
+    transferThroughWindows(one, *outside_, *optics_, exterior_exitance_, *interior_,
                            request.window_hemicube > 0 ? request.window_hemicube : request.solver.hemicube,
                            &progress);
   }

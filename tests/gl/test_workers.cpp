@@ -1,0 +1,187 @@
+// Item buffers drawn on several threads (radiosity/item_workers.h): every item is worked once,
+// a worker's failure reaches the caller, and a solve and a set of daylight coefficients come out
+// the same to the bit on one thread as on several, whichever worker drew which hemicube.
+#include <doctest/doctest.h>
+
+#include <atomic>
+#include <cstring>
+#include <stdexcept>
+
+#include "annual/coefficients.h"
+#include "daylight/pipeline.h"
+#include "gl_fixture.h"
+#include "radiosity/item_workers.h"
+#include "scene_builder.h"
+
+using namespace dayflux;
+
+namespace {
+
+// A grey room with a south window under a blind group, a little exterior (a ground and a
+// building across the street), and a table: every kind of element the stages treat apart.
+Scene street() {
+  test::SceneBuilder sb;
+  const int grey = sb.material(glm::dvec3(0.5));
+  const int light = sb.material(glm::dvec3(0.7));
+  const int dark = sb.material(glm::dvec3(0.3));
+  sb.boxInside({0, 0, 0}, {4, 2.8, 5}, light);
+  sb.scene().surfaces.erase(sb.scene().surfaces.begin() + 5);  // the z = 5 wall, again with the window
+  sb.rectangleWithHole({0, 0, 5}, {0, 2.8, 0}, {4, 0, 0}, 0.3, 0.8, 0.2, 0.8, light);
+  sb.rectangle({0.8, 0.84, 5}, {0, 1.4, 0}, {2.4, 0, 0}, sb.glass(0.75), Role::Window, "window");
+  sb.rectangle({1, 0.75, 1}, {0, 0, 1.2}, {2, 0, 0}, grey, Role::Interior, "table");
+  sb.rectangle({-20, -0.01, -20}, {0, 0, 50}, {44, 0, 0}, dark, Role::Exterior, "ground");
+  sb.rectangle({-6, 0, 14}, {0, 8, 0}, {16, 0, 0}, grey, Role::Exterior, "building across");
+  Scene scene = sb.build();
+  for (Surface& s : scene.surfaces) {
+    if (s.role == Role::Window) s.shade_group = 0;
+  }
+  scene.shade_groups.push_back({"blind", 0.1, 0.6, true, "test"});
+  return scene;
+}
+
+SolveRequest settings(int threads) {
+  SolveRequest r;
+  r.scene_path = "<street>";
+  r.mesh.element_size = 0.3;
+  r.mesh.exterior_element_size = 2;
+  r.solver.hemicube = 96;
+  r.sensor_hemicube = 96;
+  r.backend = test::testBackend();
+  r.daylight.sky = "cie-clear";
+  r.daylight.sky_given = true;
+  r.daylight.sun_altitude = 35;
+  r.daylight.sun_azimuth = 190;
+  r.threads = threads;
+  return r;
+}
+
+std::vector<Sensor> sensorsOf() {
+  std::vector<Sensor> s;
+  for (double x : {0.5, 2.0, 3.5}) {
+    for (double z : {0.5, 2.5, 4.5}) s.push_back({{x, 0.8, z}, {0, 1, 0}});
+  }
+  s.push_back({{2, 1.5, 4.9}, {0, 0, 1}});   // facing the window from just inside it
+  s.push_back({{2, 1.2, 8}, {0, 1, 0}});     // outdoors, in the street
+  return s;
+}
+
+template <class T>
+bool sameBits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+
+}  // namespace
+
+TEST_CASE("workers: every item is worked once, and a failure on any worker reaches the caller") {
+  gl::Context& context = test::testContext();
+  const Scene scene = street();
+  const Mesh mesh = buildMesh(scene, settings(1).mesh);
+  ItemScene items(context, scene, mesh);
+  ItemWorkers workers(items, context, scene, 3);
+  REQUIRE(workers.size() == 3);
+  CHECK(workers.startWarning().empty());
+  std::vector<std::atomic<int>> calls(257);
+  std::vector<std::atomic<int>> by_worker(3);
+  size_t last_done = 0;
+  workers.forEach(
+      calls.size(),
+      [&](int k, size_t i) {
+        ++calls[i];
+        ++by_worker[size_t(k)];
+      },
+      [&](size_t done) {
+        CHECK(done >= last_done);
+        last_done = done;
+      });
+  int wrong = 0;
+  for (auto& c : calls) wrong += c.load() != 1;
+  CHECK(wrong == 0);
+  CHECK(last_done == calls.size());
+  int total = 0;
+  for (auto& w : by_worker) total += w.load();
+  CHECK(total == int(calls.size()));
+
+  // A throw on whichever worker takes item 40 is rethrown here; the workers stay usable.
+  CHECK_THROWS_WITH(workers.forEach(100,
+                                    [&](int, size_t i) {
+                                      if (i == 40) throw std::runtime_error("item 40 failed");
+                                    }),
+                    "item 40 failed");
+  std::atomic<int> after{0};
+  workers.forEach(10, [&](int, size_t) { ++after; });
+  CHECK(after.load() == 10);
+}
+
+TEST_CASE("workers: each worker's copy of the item scene draws the caller's item buffer") {
+  gl::Context& context = test::testContext();
+  const Scene scene = street();
+  const Mesh mesh = buildMesh(scene, settings(1).mesh);
+  ItemScene items(context, scene, mesh);
+  ItemWorkers workers(items, context, scene, 3);
+  const HemicubeLayout layout(64);
+  const glm::dvec3 eye(2, 1.2, 2.5);
+  const Frame frame = Frame::fromNormal(glm::normalize(glm::dvec3(0.2, 0.3, 1)));
+  std::vector<uint32_t> reference;
+  items.renderHemicube(layout, eye, frame, DrawSet{}, reference);
+  std::vector<std::vector<uint32_t>> drawn(6);
+  workers.forEach(drawn.size(), [&](int k, size_t i) {
+    workers.items(k).renderHemicube(layout, eye, frame, DrawSet{}, drawn[i]);
+  });
+  size_t seen = 0;
+  for (uint32_t id : reference) seen += id != 0;
+  CHECK(seen > reference.size() / 2);  // the room fills the view: a blank buffer proves nothing
+  for (const auto& d : drawn) CHECK(d == reference);
+}
+
+TEST_CASE("workers: a solve reads the same bits on one thread and on three") {
+  Progress quiet(true);
+  for (bool closed : {false, true}) {
+    CAPTURE(closed);
+    SolveRequest one = settings(1), three = settings(3);
+    if (closed) one.shade_states = three.shade_states = {{"blind", true}};
+    const SolveResult a = solveScene(street(), one, quiet, sensorsOf());
+    const SolveResult b = solveScene(street(), three, quiet, sensorsOf());
+    REQUIRE(a.readings.size() == sensorsOf().size());
+    REQUIRE(b.readings.size() == a.readings.size());
+    double brightest = 0;
+    for (size_t i = 0; i < a.readings.size(); ++i) {
+      CAPTURE(i);
+      CHECK(a.readings[i].illuminance == b.readings[i].illuminance);
+      CHECK(a.readings[i].sun == b.readings[i].sun);
+      CHECK(a.readings[i].status == b.readings[i].status);
+      brightest = std::max(brightest, a.readings[i].illuminance);
+    }
+    CHECK(brightest > 100);  // daylight got in: equal zeros would prove nothing
+    CHECK(sameBits(a.exitance, b.exitance));
+    CHECK(a.interior.shots == b.interior.shots);
+    CHECK(a.window_elements == b.window_elements);
+  }
+}
+
+TEST_CASE("workers: daylight coefficients are the same bits on one thread and on three") {
+  Progress quiet(true);
+  const Scene scene = street();
+  for (bool shaded : {false, true}) {
+    CAPTURE(shaded);
+    annual::CoefficientRequest q;
+    q.sun_directions = {{0.3, -0.8, 0.52}, {-0.5, -0.6, 0.62}, {0.0, -0.9, 0.44}};
+    for (auto& d : q.sun_directions) d = glm::normalize(d);
+    q.sun_subdivision = 2;
+    if (shaded) q.surface_states = surfaceStates(scene, [](int g) { return g == 0 ? TransitionState::Shaded : TransitionState::Clear; });
+    q.solve = settings(1);
+    const annual::Coefficients a = annual::computeCoefficients(scene, sensorsOf(), q, quiet);
+    q.solve = settings(3);
+    const annual::Coefficients b = annual::computeCoefficients(scene, sensorsOf(), q, quiet);
+    double largest = 0;
+    for (float v : a.sky) largest = std::max(largest, double(v));
+    CHECK(largest > 0);
+    CHECK(sameBits(a.sky, b.sky));
+    CHECK(sameBits(a.ground, b.ground));
+    CHECK(sameBits(a.sun, b.sun));
+    CHECK(sameBits(a.direct, b.direct));
+    CHECK(a.hemicubes == b.hemicubes);
+    CHECK(a.projections == b.projections);
+    REQUIRE(a.surroundings.size() == b.surroundings.size());
+    for (size_t i = 0; i < a.surroundings.size(); ++i) CHECK(a.surroundings[i].enclosed == b.surroundings[i].enclosed);
+  }
+}
