@@ -1,6 +1,11 @@
 #include "annual/annual_glare.h"
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
+#include <mutex>
+#include <thread>
 
 #include "annual/standards_year.h"
 #include "core/error.h"
@@ -34,7 +39,7 @@ GlareYear::GlareYear(const Scene& scene, const std::vector<CoefficientSet>& sets
   }
 }
 
-HourGlare GlareYear::evaluate(size_t view, const HourOutside& hour, uint32_t closed, bool* sun_seen) {
+HourGlare GlareYear::evaluate(size_t view, const HourOutside& hour, uint32_t closed, bool* sun_seen) const {
   const ViewCoefficients& any = sets_.front().coefficients.views[view];
   glare::FisheyeImage image;
   image.size = any.size;
@@ -64,14 +69,58 @@ HourGlare GlareYear::evaluate(size_t view, const HourOutside& hour, uint32_t clo
 
 void GlareYear::addHour(size_t record, bool occupied, const HourOutside& hour, uint32_t closed) {
   if (!occupied) return;
-  for (size_t v = 0; v < views_.size(); ++v) {
-    ViewGlareYear& y = views_[v];
-    y.occupied[record] = true;
+  addHours({OccupiedHour{record, closed, hour}}, 1);
+}
+
+void GlareYear::addHours(const std::vector<OccupiedHour>& hours, int threads) {
+  struct Evaluated {
+    HourGlare open, lm83;
     bool sun_seen = false;
-    y.open[record] = evaluate(v, hour, 0, &sun_seen);
-    y.lm83[record] = closed == 0 ? y.open[record] : evaluate(v, hour, closed, nullptr);
-    if (sun_seen) ++y.sun_in_view_hours;
-    if (options_.simplified) y.simplified[record] = float(glare::simplifiedDgp(y.open[record].ev));
+  };
+  const size_t n_views = views_.size();
+  std::vector<Evaluated> evaluated(hours.size() * n_views);
+  auto evaluateHour = [&](size_t i) {
+    const OccupiedHour& h = hours[i];
+    for (size_t v = 0; v < n_views; ++v) {
+      Evaluated& e = evaluated[i * n_views + v];
+      e.open = evaluate(v, h.outside, 0, &e.sun_seen);
+      e.lm83 = h.closed == 0 ? e.open : evaluate(v, h.outside, h.closed, nullptr);
+    }
+  };
+  const size_t workers = std::min(hours.size(), size_t(std::max(threads, 1)));
+  if (workers <= 1) {
+    for (size_t i = 0; i < hours.size(); ++i) evaluateHour(i);
+  } else {
+    std::atomic<size_t> next{0};
+    std::exception_ptr error;
+    std::mutex error_mutex;
+    auto drain = [&] {
+      for (size_t i; (i = next++) < hours.size();) {
+        try {
+          evaluateHour(i);
+        } catch (...) {
+          std::lock_guard lock(error_mutex);
+          if (!error) error = std::current_exception();
+        }
+      }
+    };
+    std::vector<std::thread> pool;
+    for (size_t t = 1; t < workers; ++t) pool.emplace_back(drain);
+    drain();
+    for (auto& t : pool) t.join();
+    if (error) std::rethrow_exception(error);
+  }
+  for (size_t i = 0; i < hours.size(); ++i) {
+    const size_t record = hours[i].record;
+    for (size_t v = 0; v < n_views; ++v) {
+      ViewGlareYear& y = views_[v];
+      const Evaluated& e = evaluated[i * n_views + v];
+      y.occupied[record] = true;
+      y.open[record] = e.open;
+      y.lm83[record] = e.lm83;
+      if (e.sun_seen) ++y.sun_in_view_hours;
+      if (options_.simplified) y.simplified[record] = float(glare::simplifiedDgp(e.open.ev));
+    }
   }
 }
 

@@ -56,11 +56,20 @@ class GlareYear {
   bool empty() const { return views_.empty(); }
   // `closed`: LM-83's choice for the hour (ShadeChoice::closed bits over operableGroups).
   void addHour(size_t record, bool occupied, const HourOutside& hour, uint32_t closed);
+  // Occupied hours at once, evaluated on up to `threads` threads; the same as adding each
+  // (every hour writes only its own record). The outsides' pointers must stay valid until it
+  // returns.
+  struct OccupiedHour {
+    size_t record = 0;
+    uint32_t closed = 0;
+    HourOutside outside;
+  };
+  void addHours(const std::vector<OccupiedHour>& hours, int threads);
   void addDarkHour(size_t record, bool occupied);
   std::vector<ViewGlareYear> result() const;
 
  private:
-  HourGlare evaluate(size_t view, const HourOutside& hour, uint32_t closed, bool* sun_seen);
+  HourGlare evaluate(size_t view, const HourOutside& hour, uint32_t closed, bool* sun_seen) const;
   const Scene& scene_;
   const std::vector<CoefficientSet>& sets_;
   AnnualGlareOptions options_;

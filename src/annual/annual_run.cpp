@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 
 #include "daylight/model_input.h"
+#include "radiosity/item_workers.h"
 
 #include "core/error.h"
 #include "io/pts.h"
@@ -246,6 +248,19 @@ AnnualResult runAnnual(const AnnualRequest& request, Progress& progress) {
   En17037Year en17037(referencePlanes(result), counted, openingsOf(result.scene), global_lux, diffuse_lux);
   if (request.hourly) result.hourly.assign(result.sensors.size() * hours.size(), 0.0f);
   GlareYear glare(result.scene, result.sets, request.glare, hours.size());
+  // Glare is the costly part of an hour and each hour's is independent: hours are gathered and
+  // evaluated in batches on as many threads as the coefficients were drawn on.
+  constexpr size_t kGlareBatch = 256;
+  std::deque<sky::PerezSky> glare_skies;
+  std::deque<std::vector<double>> glare_patches;
+  std::vector<GlareYear::OccupiedHour> glare_batch;
+  const int glare_threads = request.solve.threads > 0 ? request.solve.threads : defaultWorkerCount();
+  auto evaluateGlareBatch = [&] {
+    glare.addHours(glare_batch, glare_threads);
+    glare_batch.clear();
+    glare_skies.clear();
+    glare_patches.clear();
+  };
   std::vector<std::vector<float>> totals(result.sets.size()), directs(result.sets.size());
   progress.begin("hourly illuminance", double(hours.size()));
   for (size_t h = 0; h < hours.size(); ++h) {
@@ -271,10 +286,13 @@ AnnualResult runAnnual(const AnnualRequest& request, Progress& progress) {
     exposure.addHour(stamps[h], light.direct_all_open);
     lm83.addHour(clock_stamps[h], light.choice, light.chosen, light.direct_all_open);
     en17037.addHour(h, light.all_open);
-    if (!glare.empty()) {
+    if (!glare.empty() && stamps[h].occupied) {
       Stopwatch glare_clock;
+      // Kept until the batch is evaluated: the hour's outside points into them.
+      glare_skies.emplace_back(hour.k, altitude, sky::azimuthOf(hour.sun));
+      glare_patches.push_back(patches);
       HourOutside outside;
-      outside.patch_luminance = &patches;
+      outside.patch_luminance = &glare_patches.back();
       outside.ground_luminance = request.ground_reflectance * global_lux[h] / kPiValue;
       outside.direct_normal = hour.dni_lux;
       outside.sun_index = hour.sun_index;
@@ -282,15 +300,21 @@ AnnualResult runAnnual(const AnnualRequest& request, Progress& progress) {
       if (hour.sun_index >= 0 && hour.dni_lux > 0) {
         outside.sun_bins = sunBinWeights(result.coefficients.sun_bins, hour.sun);
       }
-      outside.sky = &model;
+      outside.sky = &glare_skies.back();
       outside.sky_scale = hour.integral > 0 ? hour.dhi_lux / hour.integral : 0.0;
-      glare.addHour(h, stamps[h].occupied, outside, light.choice.closed);
+      glare_batch.push_back({h, light.choice.closed, std::move(outside)});
+      if (glare_batch.size() == kGlareBatch) evaluateGlareBatch();
       result.glare_seconds += glare_clock.seconds();
     }
     if (request.hourly) {
       for (size_t s = 0; s < light.all_open.size(); ++s) result.hourly[s * hours.size() + h] = light.all_open[s];
     }
     if (h % 64 == 0) progress.update(double(h + 1));
+  }
+  {
+    Stopwatch glare_clock;
+    evaluateGlareBatch();
+    result.glare_seconds += glare_clock.seconds();
   }
   progress.end();
   result.hourly_seconds = hourly_clock.seconds();

@@ -90,38 +90,29 @@ void projectDirectional(ItemScene& items, const glm::dvec3& to_source, double no
   }
 }
 
-size_t shineOnExterior(ItemScene& items, const sky::DaylightConditions& daylight,
+size_t shineOnExterior(ItemWorkers& workers, const sky::DaylightConditions& daylight,
                        const Orientation& orientation, RadiositySolver& exterior,
                        const ProjectionOptions& options, Progress* progress) {
-  const Mesh& mesh = items.mesh();
+  const Mesh& mesh = workers.items(0).mesh();
   if (mesh.count(Role::Exterior) == 0 || !daylight.sky) return 0;
   const double cell = mesh.exterior_element_size / options.cells_per_element;
   // Everything occludes; only exterior elements receive. The interior and the transition
   // surfaces are drawn as their few original triangles.
   const DrawSet draw{roleBit(Role::Exterior),
                      roleBit(Role::Interior) | roleBit(Role::Window) | roleBit(Role::Opening)};
-  auto deliver = [&](uint32_t j, double flux) { exterior.addIncident(j, glm::dvec3(flux)); };
   const auto& patches = sky::tregenzaPatches();
   const auto luminance = sky::integratePatches(*daylight.sky, patches);
-  const size_t total = 1 + 2 * patches.size();
-  size_t drawn = 0;
-  if (progress) progress->begin("exterior direct (sun, 145 sky and 145 ground projections)", double(total));
-  if (daylight.sun.up) {
-    projectDirectional(items, orientation.toScene(daylight.sun.direction()),
-                       daylight.sun.direct_normal, roleBit(Role::Exterior), draw, cell, options,
-                       deliver);
-    ++drawn;
-  }
+  struct Beam {
+    glm::dvec3 to_source;  // scene frame, unit
+    double normal_illuminance;
+  };
+  std::vector<Beam> beams;
+  if (daylight.sun.up) beams.push_back({orientation.toScene(daylight.sun.direction()), daylight.sun.direct_normal});
   // Each patch shines as one beam along its luminance-weighted mean direction (see
   // PatchLuminance::vector), so planes that see a whole patch get exactly its light.
   for (size_t p = 0; p < patches.size(); ++p) {
     const double e = glm::length(luminance[p].vector);
-    if (e > 0) {
-      projectDirectional(items, orientation.toScene(luminance[p].vector / e), e,
-                         roleBit(Role::Exterior), draw, cell, options, deliver);
-      ++drawn;
-    }
-    if (progress) progress->update(double(1 + p));
+    if (e > 0) beams.push_back({orientation.toScene(luminance[p].vector / e), e});
   }
   if (daylight.ground_luminance > 0) {
     // The virtual ground: an inverted dome of uniform luminance, the sky patches mirrored
@@ -132,15 +123,33 @@ size_t shineOnExterior(ItemScene& items, const sky::DaylightConditions& daylight
     for (size_t p = 0; p < patches.size(); ++p) {
       sky::Enu d = solid[p].vector;
       d.z = -d.z;
-      const double e = daylight.ground_luminance * glm::length(d);
-      projectDirectional(items, orientation.toScene(glm::normalize(d)), e,
-                         roleBit(Role::Exterior), draw, cell, options, deliver);
-      ++drawn;
-      if (progress) progress->update(double(1 + patches.size() + p));
+      beams.push_back({orientation.toScene(glm::normalize(d)), daylight.ground_luminance * glm::length(d)});
     }
   }
-  if (progress) progress->end(std::to_string(drawn) + " projections");
-  return drawn;
+  if (progress) progress->begin("exterior direct (sun, 145 sky and 145 ground projections)", double(beams.size()));
+  // Drawn on the workers in batches; each beam's flux is delivered in beam order, so the sums
+  // do not depend on the workers.
+  const size_t batch = size_t(8) * size_t(workers.size());
+  std::vector<std::vector<std::pair<uint32_t, double>>> delivered;
+  for (size_t first = 0; first < beams.size(); first += batch) {
+    const size_t n = std::min(batch, beams.size() - first);
+    delivered.assign(n, {});
+    workers.forEach(
+        n,
+        [&](int k, size_t i) {
+          const Beam& beam = beams[first + i];
+          projectDirectional(workers.items(k), beam.to_source, beam.normal_illuminance, roleBit(Role::Exterior), draw,
+                             cell, options, [&](uint32_t j, double flux) { delivered[i].emplace_back(j, flux); });
+        },
+        [&](size_t done) {
+          if (progress) progress->update(double(first + done));
+        });
+    for (const auto& beam : delivered) {
+      for (const auto& [j, flux] : beam) exterior.addIncident(j, glm::dvec3(flux));
+    }
+  }
+  if (progress) progress->end(std::to_string(beams.size()) + " projections");
+  return beams.size();
 }
 
 }  // namespace dayflux

@@ -3,6 +3,7 @@
 // parallel projection each (the paper's "parallel projection approach"). Elements covering
 // fewer cells than a threshold are settled by a ray through their centre (the hybrid step).
 #include "core/progress.h"
+#include "radiosity/item_workers.h"
 #include "radiosity/solver.h"
 #include "scene/orientation.h"
 #include "sky/daylight_conditions.h"
@@ -15,9 +16,9 @@ struct ProjectionOptions {
   HybridOptions hybrid{true, 32};
 };
 
-// Adds the direct flux to `exterior` (whose receivers are the exterior elements). Returns the
-// number of projections drawn.
-size_t shineOnExterior(ItemScene& items, const sky::DaylightConditions& daylight,
+// Adds the direct flux to `exterior` (whose receivers are the exterior elements), drawing the
+// projections on `workers`. Returns the number of projections drawn.
+size_t shineOnExterior(ItemWorkers& workers, const sky::DaylightConditions& daylight,
                        const Orientation& orientation, RadiositySolver& exterior,
                        const ProjectionOptions& options, Progress* progress);
 

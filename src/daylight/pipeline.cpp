@@ -199,7 +199,7 @@ SolveResult solveScene(Scene scene_in, const SolveRequest& request, Progress& pr
   exterior.addEmission();
   ProjectionOptions projection;
   projection.cells_per_element = request.projection_cells;
-  result.projections += shineOnExterior(items, result.daylight, orientation, exterior, projection,
+  result.projections += shineOnExterior(workers, result.daylight, orientation, exterior, projection,
                                         &progress);
   record("exterior direct");
   if (mesh.count(Role::Exterior) > 0) {

@@ -249,7 +249,7 @@ TEST_CASE("cli: annual glare: every occupied hour of each view, its Ev the senso
   const auto r = runDayflux({"annual", kRoom, "--epw", kEpw, "--sensors", pts.string(), "--element-size", "0.5",
                              "--materials", rules.string(), "--view", "1.5,1.0,3.0:0,0,1:60", "--view",
                              "1.5,1.0,3.0:0,0,-1:60", "--glare-fisheye", "64", "--glare-simplified", "--hourly",
-                             "--out", dir.string(), "--quiet"});
+                             "--threads", "3", "--out", dir.string(), "--quiet"});
   CAPTURE(r.err);
   REQUIRE(r.status == 0);
   std::map<std::string, double> sensor_lux;  // "month,day,hour" -> lux at the eye
@@ -341,6 +341,19 @@ TEST_CASE("cli: annual glare: every occupied hour of each view, its Ev the senso
   CHECK(summary["glare"]["fisheye_pixels"] == 64);
   CHECK(r.out.find("EN 17037 glare, view 'view 1':") != std::string::npos);
   CHECK(std::filesystem::file_size(dir / "view-view-1-dgp-year.png") > 100);
+
+  // On one thread (the coefficients drawn on one context, the hours' glare in one batch after
+  // another) every result file is the same to the byte.
+  const auto single = out.path() / "single";
+  const auto r1 = runDayflux({"annual", kRoom, "--epw", kEpw, "--sensors", pts.string(), "--element-size", "0.5",
+                              "--materials", rules.string(), "--view", "1.5,1.0,3.0:0,0,1:60", "--view",
+                              "1.5,1.0,3.0:0,0,-1:60", "--glare-fisheye", "64", "--glare-simplified", "--hourly",
+                              "--threads", "1", "--out", single.string(), "--quiet"});
+  REQUIRE(r1.status == 0);
+  for (const char* file : {"glare.csv", "annual.csv", "hourly.csv"}) {
+    CAPTURE(file);
+    CHECK(readFile(single / file) == readFile(dir / file));
+  }
 }
 
 TEST_CASE("cli: annual glare options: the low-light correction off, a source threshold, refusals") {

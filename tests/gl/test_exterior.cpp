@@ -34,7 +34,9 @@ std::vector<double> exteriorDirect(const Scene& scene, const sky::DaylightSpec& 
   ItemScene items(test::testContext(), scene, mesh);
   const auto daylight = sky::makeDaylight(spec);
   RadiositySolver exterior(items, roleBit(Role::Exterior), DrawSet{}, SolverOptions{});
-  shineOnExterior(items, daylight, Orientation(0), exterior, ProjectionOptions{}, nullptr);
+  // Two workers: the projections are drawn on two contexts, as a solve on two cores does.
+  ItemWorkers workers(items, test::testContext(), scene, 2);
+  shineOnExterior(workers, daylight, Orientation(0), exterior, ProjectionOptions{}, nullptr);
   std::vector<double> lux;
   for (uint32_t j = 0; j < mesh.elements.size(); ++j) {
     if (mesh.elements[j].surface == surface) lux.push_back(photopic(exterior.irradiance(j)));
