@@ -314,6 +314,61 @@ class Mesher {
   size_t max_elements_;
 };
 
+// Per surface: whether it is an exterior surface that no window or opening can see. The outside
+// reaches the rooms only through the transitions' outward views, and a point is in such a view
+// only if it lies in front of the transition's outer side while facing it. Tested on each
+// surface's corners and centroids against each transition's, which settles the common case
+// exactly: a building's own outer skin lies in or behind the plane of every window of its
+// facade and faces away from those of the others.
+std::vector<bool> exteriorUnseenByTransitions(const Scene& scene) {
+  struct Sample {
+    glm::dvec3 point, normal;
+  };
+  auto samplesOf = [](const Surface& s) {
+    std::vector<Sample> out;
+    for (const auto& t : s.triangles) {
+      const glm::dvec3 n = glm::cross(t.p[1] - t.p[0], t.p[2] - t.p[0]);
+      const double len = glm::length(n);
+      if (len <= 0) continue;
+      for (int k = 0; k < 3; ++k) out.push_back({t.p[k], n / len});
+      out.push_back({(t.p[0] + t.p[1] + t.p[2]) / 3.0, n / len});
+    }
+    return out;
+  };
+  std::vector<std::vector<Sample>> transitions;
+  for (const auto& s : scene.surfaces) {
+    if (isTransition(s.role)) transitions.push_back(samplesOf(s));
+  }
+  std::vector<bool> unseen(scene.surfaces.size(), false);
+  if (transitions.empty()) return unseen;
+  const double eps = 1e-6;
+  for (size_t si = 0; si < scene.surfaces.size(); ++si) {
+    const Surface& s = scene.surfaces[si];
+    if (s.role != Role::Exterior) continue;
+    const Material& m = scene.materials.at(size_t(s.material));
+    bool seen = false;
+    for (const Sample& x : samplesOf(s)) {
+      for (const auto& window : transitions) {
+        for (const Sample& w : window) {
+          // The window's normal faces its room: its outer side looks along -normal. A
+          // double-sided surface is seen from either side.
+          const glm::dvec3 d = x.point - w.point;
+          const bool outside_window = glm::dot(d, -w.normal) > eps;
+          const bool facing = m.double_sided || glm::dot(-d, x.normal) > eps;
+          if (outside_window && facing) {
+            seen = true;
+            break;
+          }
+        }
+        if (seen) break;
+      }
+      if (seen) break;
+    }
+    unseen[si] = !seen;
+  }
+  return unseen;
+}
+
 }  // namespace
 
 Mesh buildMesh(const Scene& scene, const MeshOptions& options) {
@@ -346,15 +401,24 @@ Mesh buildMesh(const Scene& scene, const MeshOptions& options) {
   mesh.patch_size = options.patch_size > 0 ? options.patch_size
                                            : std::max(3 * mesh.element_size, 1.0);
 
+  // Where the exterior size is chosen, an exterior surface no window sees sends nothing inside
+  // directly: it only reflects onto the rest of the exterior, which is solved per patch, so one
+  // element per patch is enough (on a building's skin, most of its exterior elements).
+  const std::vector<bool> unseen =
+      options.exterior_element_size > 0 ? std::vector<bool>() : exteriorUnseenByTransitions(scene);
   Mesher mesher(scene, mesh, options.max_elements);
   for (uint32_t si = 0; si < scene.surfaces.size(); ++si) {
     const Surface& s = scene.surfaces[si];
     const Material& m = scene.materials.at(size_t(s.material));
     const bool outside = s.role == Role::Exterior;
-    const double size = outside                 ? mesh.exterior_element_size
-                        : isTransition(s.role) ? mesh.transition_element_size
-                                               : mesh.element_size;
+    double size = outside                 ? mesh.exterior_element_size
+                  : isTransition(s.role) ? mesh.transition_element_size
+                                         : mesh.element_size;
     double psize = std::max(size, outside ? std::max(3 * size, mesh.patch_size) : mesh.patch_size);
+    if (outside && !unseen.empty() && unseen[si]) {
+      size = psize;
+      ++mesh.exterior_surfaces_unseen;
+    }
     // A light source's patches are its point sources for the direct light, the part of the
     // solution people look at most: pieces of at most 0.25 m keep the point-source error on a
     // work plane two metres below under half a percent.

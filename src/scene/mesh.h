@@ -74,6 +74,8 @@ struct Mesh {
   double exterior_element_size = 0;
   double transition_element_size = 0;
   double patch_size = 0;
+  // Exterior surfaces no window or opening sees, meshed one element per patch.
+  size_t exterior_surfaces_unseen = 0;
 
   std::vector<uint32_t> triangle_tables;
 

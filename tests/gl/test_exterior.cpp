@@ -9,6 +9,7 @@
 #include "daylight/pipeline.h"
 #include "gl_fixture.h"
 #include "scene_builder.h"
+#include "street_scene.h"
 
 using namespace dayflux;
 
@@ -99,4 +100,43 @@ TEST_CASE("exterior: the ground's reflection reaches a sensor through a floor ha
   const SolveResult r = solveScene(sb.build(), req, quiet, {{p, down}});
   const double expected = 0.5 * 10000 * test::pointToPolygon(p, down, {o, o + u, o + u + v, o + v});
   CHECK(r.readings[0].illuminance == doctest::Approx(expected).epsilon(0.02).scale(0));
+}
+
+TEST_CASE("exterior: meshing the unseen skin one element per patch reads as the uniform mesh, sensor by sensor") {
+  // The skin, the roof and the back of the building across send light inside only by way of
+  // the ground and the overhang: per patch is enough. Against the same solve with every exterior
+  // surface at the chosen size (the path it replaces), every sensor within 1 %.
+  const test::Street s = test::street();
+  SolveRequest r;
+  r.scene_path = "<street>";
+  r.backend = test::testBackend();
+  r.solver.hemicube = 128;
+  // Converged, so that what differs is the mesh and not where each solve stopped shooting.
+  r.solver.tolerance = 1e-4;
+  r.daylight.sky = "cie-clear";
+  r.daylight.sky_given = true;
+  r.daylight.sun_altitude = 40;
+  r.daylight.sun_azimuth = 200;
+  std::vector<Sensor> sensors;
+  for (double x : {0.6, 2.0, 3.4}) {
+    for (double z : {0.6, 2.5, 4.4}) sensors.push_back({{x, 0.8, z}, {0, 1, 0}});
+  }
+  Progress quiet(true);
+  const SolveResult coarse = solveScene(s.scene, r, quiet, sensors);
+  REQUIRE(coarse.mesh.exterior_surfaces_unseen > 0);
+  r.mesh.exterior_element_size = coarse.mesh.exterior_element_size;
+  const SolveResult uniform = solveScene(s.scene, r, quiet, sensors);
+  REQUIRE(uniform.mesh.exterior_surfaces_unseen == 0);
+  MESSAGE("exterior elements " << coarse.mesh.count(Role::Exterior) << " against " << uniform.mesh.count(Role::Exterior));
+  CHECK(uniform.mesh.count(Role::Exterior) > coarse.mesh.count(Role::Exterior) + 30);
+  REQUIRE(coarse.readings.size() == sensors.size());
+  double worst = 0;
+  for (size_t i = 0; i < sensors.size(); ++i) {
+    CAPTURE(i);
+    const double a = coarse.readings[i].illuminance, b = uniform.readings[i].illuminance;
+    CHECK(b > 50);
+    worst = std::max(worst, std::abs(a - b) / b);
+  }
+  MESSAGE("worst sensor difference " << 100 * worst << " %");
+  CHECK(worst <= 0.01);
 }
