@@ -76,3 +76,50 @@ TEST_CASE("exterior mesh: a double-sided exterior surface is seen from either si
   const auto [elements, patches] = countOf(s, mesh, "across, back");
   CHECK(elements > patches);
 }
+
+TEST_CASE("exterior mesh: a surface only partly in front of a window, its corners and centre behind, is seen") {
+  // A fin east of the window, mostly behind the window's outer plane (z = 5): only its tip
+  // comes in front of it, and faces the window there.
+  test::SceneBuilder sb;
+  const int wall = sb.material(glm::dvec3(0.6));
+  sb.boxInside({0, 0, 0}, {4, 2.8, 5}, wall);
+  sb.rectangle({0.8, 0.84, 5}, {0, 1.4, 0}, {2.4, 0, 0}, sb.glass(0.75), Role::Window);
+  // One corner in front of the plane, two well behind: its centroid lies behind.
+  Scene scene = sb.build();
+  Surface fin;
+  fin.name = "fin";
+  fin.role = Role::Exterior;
+  fin.material = wall;
+  // Facing -x, towards the window (x <= 3.2) from x = 3.5; corners z 4.0, 4.0, 5.3.
+  fin.triangles.push_back({{{3.5, 0.5, 4.0}, {3.5, 2.5, 4.0}, {3.5, 1.5, 5.3}}});
+  if (glm::cross(fin.triangles[0].p[1] - fin.triangles[0].p[0], fin.triangles[0].p[2] - fin.triangles[0].p[0]).x > 0) {
+    std::swap(fin.triangles[0].p[1], fin.triangles[0].p[2]);
+  }
+  scene.surfaces.push_back(fin);
+  const Mesh mesh = buildMesh(scene);
+  CHECK(mesh.exterior_surfaces_unseen == 0);
+  // Turned to face away (+x), nothing sees it.
+  std::swap(scene.surfaces.back().triangles[0].p[1], scene.surfaces.back().triangles[0].p[2]);
+  CHECK(buildMesh(scene).exterior_surfaces_unseen == 1);
+}
+
+TEST_CASE("exterior mesh: what a sensor or camera outside the rooms looks at keeps the exterior size") {
+  const Street s = street();
+  const Mesh indoors = buildMesh(s.scene, {}, {{{2, 0.8, 2.5}, {0, 1, 0}}, {{2, 1.5, 1}, {0, 0, 1}}});
+  const Mesh none = buildMesh(s.scene);
+  CHECK(indoors.exterior_surfaces_unseen == none.exterior_surfaces_unseen);  // inside: only through the window
+  // In the street, looking back at the facade: the south skin is seen, the rest not.
+  const Mesh street_view = buildMesh(s.scene, {}, {{{2, 1.5, 9}, {0, 0, -1}}});
+  {
+    const auto [elements, patches] = countOf(s, street_view, "south skin");
+    CHECK(elements > patches);
+  }
+  for (const char* unseen : {"north skin", "east skin", "roof"}) {
+    CAPTURE(unseen);
+    const auto [elements, patches] = countOf(s, street_view, unseen);
+    CHECK(elements == patches);
+  }
+  // Looking away from the facade, it sees none of the skin.
+  const Mesh away = buildMesh(s.scene, {}, {{{2, 1.5, 9}, {0, 0, 1}}});
+  CHECK(away.exterior_surfaces_unseen == none.exterior_surfaces_unseen);
+}

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <exception>
 #include <mutex>
+#include <system_error>
 #include <thread>
 
 #include "annual/standards_year.h"
@@ -105,7 +106,11 @@ void GlareYear::addHours(const std::vector<OccupiedHour>& hours, int threads) {
       }
     };
     std::vector<std::thread> pool;
-    for (size_t t = 1; t < workers; ++t) pool.emplace_back(drain);
+    try {
+      for (size_t t = 1; t < workers; ++t) pool.emplace_back(drain);
+    } catch (const std::system_error&) {
+      // No more threads to be had: the hours are shared by those there are.
+    }
     drain();
     for (auto& t : pool) t.join();
     if (error) std::rethrow_exception(error);

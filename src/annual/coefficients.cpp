@@ -805,7 +805,9 @@ Coefficients computeCoefficients(const Scene& scene, const std::vector<Sensor>& 
   // The scene as the model check left it (windows already facing their rooms).
   const SolveRequest& solve = request.solve;
   progress.begin("meshing");
-  const Mesh mesh = buildMesh(scene, solve.mesh);
+  std::vector<Viewpoint> extra = solve.viewpoints;
+  for (const ViewCamera& v : request.views) extra.push_back({v.position, v.direction});
+  const Mesh mesh = buildMesh(scene, solve.mesh, viewpointsOf(scene, sensors, extra));
   progress.end(std::to_string(mesh.elements.size()) + " elements");
   out.elements = mesh.elements.size();
   out.window_elements = mesh.count(Role::Window) + mesh.count(Role::Opening);

@@ -25,7 +25,9 @@ int runSolveCommand(const SolveCommand& command) {
   OutputFiles out(command.out_dir);
   // The forecast reads the model once more; a quiet run would not show it, so it skips that.
   if (!command.quiet) announceLongRun(estimateSolve(command.request), progress);
-  const SolveResult result = runSolve(command.request, progress);
+  SolveRequest request = command.request;
+  for (const ViewCamera& v : extraViews(command.views)) request.viewpoints.push_back({v.position, v.direction});
+  const SolveResult result = runSolve(request, progress);
   if (!result.sensors.empty()) out.write("sensors.csv", sensorsCsv(result));
   const auto views = viewsOf(result.scene, extraViews(command.views), command.images.view_width);
   GlbInfo glb;

@@ -90,6 +90,14 @@ void measureSensors(ItemWorkers& workers, const SolveRequest& request, const Tra
 
 }  // namespace
 
+std::vector<Viewpoint> viewpointsOf(const Scene& scene, const std::vector<Sensor>& sensors,
+                                    const std::vector<Viewpoint>& extra) {
+  std::vector<Viewpoint> v = extra;
+  for (const Sensor& s : sensors) v.push_back({s.position, s.direction});
+  for (const Camera& c : scene.cameras) v.push_back({c.position, c.direction});
+  return v;
+}
+
 std::vector<bool> closedShadeGroups(const Scene& scene, const SolveRequest& request) {
   std::vector<bool> closed(scene.shade_groups.size(), false);
   for (size_t g = 0; g < closed.size(); ++g) closed[g] = !scene.shade_groups[g].operable;
@@ -174,7 +182,7 @@ SolveResult solveScene(Scene scene_in, const SolveRequest& request, Progress& pr
   switchGlazing(result.scene, [&](int g) { return result.closed_shades[size_t(g)]; });
   const std::vector<TransitionState> states = solveStates(scene, result.closed_shades);
   progress.begin("meshing");
-  result.mesh = buildMesh(scene, request.mesh);
+  result.mesh = buildMesh(scene, request.mesh, viewpointsOf(scene, result.sensors, request.viewpoints));
   if (!states.empty()) giveShadesTheirReflectance(result.mesh, scene, states);
   const Mesh& mesh = result.mesh;
   progress.end(std::to_string(mesh.elements.size()) + " elements, " +
@@ -315,7 +323,7 @@ CheckResult runCheck(const SolveRequest& request, Progress& progress) {
     return out;
   }
   progress.begin("sensors", double(out.sensors.size()));
-  const Mesh mesh = buildMesh(scene, request.mesh);
+  const Mesh mesh = buildMesh(scene, request.mesh, viewpointsOf(scene, out.sensors, request.viewpoints));
   std::shared_ptr<gl::Context> context = gl::createOffscreenContext(request.backend);
   ItemScene items(*context, scene, mesh);
   const HemicubeLayout layout(request.sensor_hemicube);

@@ -41,6 +41,9 @@ struct SolveRequest {
   double projection_cells = 10;     // projection cells per element edge
   FresnelModel fresnel = FresnelModel::Exact;
   gl::Backend backend = gl::Backend::Auto;
+  // Where the pictures drawn after the solve look from (--view; the model's own cameras are
+  // known to it): the exterior they see is meshed at the exterior size (buildMesh).
+  std::vector<Viewpoint> viewpoints;
   // Item buffers drawn on this many threads, each with its own context (--threads; 0: the
   // machine's cores, at most 8). Results do not depend on it.
   int threads = 0;
@@ -66,6 +69,10 @@ struct SolveRequest {
 // Per shade group of `scene`: whether its shade is closed in this solve. Throws InputError
 // ("option --shade") for a group the model does not have, or a fixed one asked open.
 std::vector<bool> closedShadeGroups(const Scene& scene, const SolveRequest& request);
+
+// The viewpoints a run's mesh is made for: its sensors, the model's cameras and `extra`.
+std::vector<Viewpoint> viewpointsOf(const Scene& scene, const std::vector<Sensor>& sensors,
+                                    const std::vector<Viewpoint>& extra);
 
 struct StageTime {
   std::string name;

@@ -21,34 +21,55 @@ gl::Backend backendOf(const gl::Context& context) {
 }
 }  // namespace
 
-ItemWorkers::ItemWorkers(ItemScene& main, const gl::Context& main_context, const Scene& scene, int count)
+ItemWorkers::ItemWorkers(ItemScene& main, const gl::Context& main_context, const Scene& scene, int count,
+                         const ContextFactory& make_context)
     : main_(main) {
   const gl::Backend backend = backendOf(main_context);
-  for (int k = 1; k < count; ++k) {
-    auto t = std::make_unique<Thread>();
-    Thread* raw = t.get();
-    threads_.push_back(std::move(t));
-    raw->thread = std::thread([this, raw, backend, &scene] {
-      std::string failure;
-      try {
-        raw->context = gl::createOffscreenContext(backend);
-        raw->items = std::make_unique<ItemScene>(*raw->context, scene, main_.mesh());
-      } catch (const std::exception& e) {
-        failure = e.what();
+  try {
+    for (int k = 1; k < count; ++k) {
+      auto t = std::make_unique<Thread>();
+      Thread* raw = t.get();
+      raw->index = k;
+      threads_.push_back(std::move(t));
+      raw->thread = std::thread([this, raw, backend, &scene, &make_context] {
+        bool failed = false;
+        std::string why;
+        try {
+          raw->context = make_context ? make_context(raw->index) : gl::createOffscreenContext(backend);
+          raw->items = std::make_unique<ItemScene>(*raw->context, scene, main_.mesh());
+        } catch (const std::exception& e) {
+          failed = true;
+          why = e.what();
+        } catch (...) {
+          failed = true;
+          why = "unknown error";
+        }
+        if (failed) {
+          raw->items.reset();
+          raw->context.reset();
+        }
+        {
+          std::lock_guard lock(mutex_);
+          if (failed && start_failure_.empty()) start_failure_ = why.empty() ? "no reason given" : why;
+          raw->started = !failed;
+          ++started_ready_;
+        }
+        finished_.notify_all();
+        if (!failed) serve(*raw);
+        // GL objects go with the context that made them, on the thread where it is current.
         raw->items.reset();
         raw->context.reset();
-      }
-      {
-        std::lock_guard lock(mutex_);
-        if (!failure.empty() && start_failure_.empty()) start_failure_ = failure;
-        ++started_ready_;
-      }
-      finished_.notify_all();
-      if (failure.empty()) serve(*raw);
-      // GL objects go with the context that made them, on the thread where it is current.
-      raw->items.reset();
-      raw->context.reset();
-    });
+      });
+    }
+  } catch (...) {
+    // A thread that could not be made (the system's limit): the ones made are stopped.
+    for (auto it = threads_.begin(); it != threads_.end();) it = (*it)->thread.joinable() ? it + 1 : threads_.erase(it);
+    {
+      std::unique_lock lock(mutex_);
+      finished_.wait(lock, [&] { return started_ready_ == threads_.size(); });
+    }
+    stop();
+    throw;
   }
   {
     std::unique_lock lock(mutex_);
@@ -57,7 +78,7 @@ ItemWorkers::ItemWorkers(ItemScene& main, const gl::Context& main_context, const
   // A worker that could not make its context is left out: the run is the same on fewer.
   const size_t wanted = threads_.size();
   for (auto it = threads_.begin(); it != threads_.end();) {
-    if ((*it)->items) {
+    if ((*it)->started) {
       ++it;
       continue;
     }
@@ -137,7 +158,17 @@ void ItemWorkers::forEach(size_t n, const std::function<void(int, size_t)>& work
     ++generation_;
   }
   wake_.notify_all();
-  // The caller's thread works too, and reports progress between its own items.
+  // The caller's thread works too, and reports progress between its own items. A progress
+  // call that throws ends the batch like a failed item: the workers finish first.
+  auto report = [&](size_t complete) {
+    if (!done) return;
+    try {
+      done(complete);
+    } catch (...) {
+      std::lock_guard lock(mutex_);
+      if (!error_) error_ = std::current_exception();
+    }
+  };
   for (;;) {
     size_t i = 0;
     {
@@ -156,24 +187,26 @@ void ItemWorkers::forEach(size_t n, const std::function<void(int, size_t)>& work
       std::lock_guard lock(mutex_);
       complete = ++complete_;
     }
-    if (done) done(complete);
+    report(complete);
   }
-  std::unique_lock lock(mutex_);
-  while (!finished_.wait_for(lock, std::chrono::milliseconds(200), [&] { return busy_ == 0; })) {
-    if (done) {
-      const size_t complete = complete_;
+  size_t complete = 0;
+  {
+    std::unique_lock lock(mutex_);
+    while (!finished_.wait_for(lock, std::chrono::milliseconds(200), [&] { return busy_ == 0; })) {
+      complete = complete_;
       lock.unlock();
-      done(complete);
+      report(complete);
       lock.lock();
     }
+    work_ = nullptr;
+    complete = complete_;
   }
-  work_ = nullptr;
+  if (!error_) report(complete);
   if (error_) {
     const std::exception_ptr error = error_;
     error_ = nullptr;
     std::rethrow_exception(error);
   }
-  if (done) done(complete_);
 }
 
 }  // namespace dayflux

@@ -32,7 +32,10 @@ class ItemWorkers {
   // `count` workers in all; the first is the caller's own thread drawing with `main`. The
   // others get a context of the same back-end as `main_context` and their own ItemScene of
   // `main`'s mesh. A worker whose context cannot be made is left out (startWarning() says so).
-  ItemWorkers(ItemScene& main, const gl::Context& main_context, const Scene& scene, int count);
+  // `make_context(worker)`, where given, makes the workers' contexts instead (tests).
+  using ContextFactory = std::function<std::unique_ptr<gl::Context>(int worker)>;
+  ItemWorkers(ItemScene& main, const gl::Context& main_context, const Scene& scene, int count,
+              const ContextFactory& make_context = {});
   ~ItemWorkers();
   ItemWorkers(const ItemWorkers&) = delete;
   ItemWorkers& operator=(const ItemWorkers&) = delete;
@@ -55,6 +58,7 @@ class ItemWorkers {
     std::unique_ptr<gl::Context> context;
     std::unique_ptr<ItemScene> items;
     int index = 0;  // its worker number, once the workers that could not start are left out
+    bool started = false;  // made its context and item scene
   };
   void serve(Thread& self);
   void stop();  // ends and joins the threads

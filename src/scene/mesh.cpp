@@ -314,53 +314,78 @@ class Mesher {
   size_t max_elements_;
 };
 
-// Per surface: whether it is an exterior surface that no window or opening can see. The outside
-// reaches the rooms only through the transitions' outward views, and a point is in such a view
-// only if it lies in front of the transition's outer side while facing it. Tested on each
-// surface's corners and centroids against each transition's, which settles the common case
-// exactly: a building's own outer skin lies in or behind the plane of every window of its
+// Whether some point of triangle t lies in front of the plane through `origin` with normal
+// `ahead` and faces one of `eyes` (any point does, for a double-sided surface). Exact: the
+// triangle is clipped to the half-space, and a planar piece faces a point when its nearest
+// point along its normal lies below the point.
+bool seenFrom(const Triangle& t, const glm::dvec3& origin, const glm::dvec3& ahead, const std::vector<glm::dvec3>& eyes,
+              bool double_sided) {
+  constexpr double kEps = 1e-6;
+  std::vector<glm::dvec3> piece;
+  for (int k = 0; k < 3; ++k) {
+    const glm::dvec3 a = t.p[k], b = t.p[(k + 1) % 3];
+    const double da = glm::dot(a - origin, ahead) - kEps, db = glm::dot(b - origin, ahead) - kEps;
+    if (da > 0) piece.push_back(a);
+    if ((da > 0) != (db > 0)) piece.push_back(a + (b - a) * (da / (da - db)));
+  }
+  if (piece.empty()) return false;
+  if (double_sided) return true;
+  const glm::dvec3 n = glm::cross(t.p[1] - t.p[0], t.p[2] - t.p[0]);
+  const double len = glm::length(n);
+  if (len <= 0) return false;
+  double nearest = 1e300, highest = -1e300;
+  for (const glm::dvec3& x : piece) nearest = std::min(nearest, glm::dot(x, n) / len);
+  for (const glm::dvec3& e : eyes) highest = std::max(highest, glm::dot(e, n) / len);
+  return nearest < highest - kEps;
+}
+
+// Per surface: whether it is an exterior surface that nothing sees directly. The outside
+// reaches the rooms only through the transitions' outward views: a point is in one only if it
+// lies in front of the transition's outer side while facing it. What stands outside the rooms'
+// bounds (an outdoor sensor, a camera in the street) sees the exterior directly, over its
+// front hemisphere. A building's own skin lies in or behind the plane of every window of its
 // facade and faces away from those of the others.
-std::vector<bool> exteriorUnseenByTransitions(const Scene& scene) {
-  struct Sample {
-    glm::dvec3 point, normal;
+std::vector<bool> exteriorUnseen(const Scene& scene, const std::vector<Viewpoint>& viewpoints) {
+  struct Eye {
+    glm::dvec3 origin, ahead;
+    std::vector<glm::dvec3> points;
   };
-  auto samplesOf = [](const Surface& s) {
-    std::vector<Sample> out;
+  std::vector<Eye> eyes;
+  glm::dvec3 lo(1e300), hi(-1e300);
+  for (const auto& s : scene.surfaces) {
+    if (s.role == Role::Exterior) continue;
+    for (const auto& t : s.triangles) {
+      for (const glm::dvec3& p : t.p) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+      }
+    }
+    if (!isTransition(s.role)) continue;
     for (const auto& t : s.triangles) {
       const glm::dvec3 n = glm::cross(t.p[1] - t.p[0], t.p[2] - t.p[0]);
-      const double len = glm::length(n);
-      if (len <= 0) continue;
-      for (int k = 0; k < 3; ++k) out.push_back({t.p[k], n / len});
-      out.push_back({(t.p[0] + t.p[1] + t.p[2]) / 3.0, n / len});
+      if (glm::length(n) <= 0) continue;
+      // The transition's normal faces its room: its outer side looks along -normal.
+      eyes.push_back({t.p[0], -glm::normalize(n), {t.p[0], t.p[1], t.p[2]}});
     }
-    return out;
-  };
-  std::vector<std::vector<Sample>> transitions;
-  for (const auto& s : scene.surfaces) {
-    if (isTransition(s.role)) transitions.push_back(samplesOf(s));
   }
   std::vector<bool> unseen(scene.surfaces.size(), false);
-  if (transitions.empty()) return unseen;
-  const double eps = 1e-6;
+  if (eyes.empty()) return unseen;
+  const double margin = 1e-3;
+  for (const Viewpoint& v : viewpoints) {
+    const bool inside = glm::all(glm::greaterThan(v.position, lo - margin)) && glm::all(glm::lessThan(v.position, hi + margin));
+    if (!inside && glm::length(v.direction) > 0) eyes.push_back({v.position, glm::normalize(v.direction), {v.position}});
+  }
   for (size_t si = 0; si < scene.surfaces.size(); ++si) {
     const Surface& s = scene.surfaces[si];
     if (s.role != Role::Exterior) continue;
-    const Material& m = scene.materials.at(size_t(s.material));
+    const bool double_sided = scene.materials.at(size_t(s.material)).double_sided;
     bool seen = false;
-    for (const Sample& x : samplesOf(s)) {
-      for (const auto& window : transitions) {
-        for (const Sample& w : window) {
-          // The window's normal faces its room: its outer side looks along -normal. A
-          // double-sided surface is seen from either side.
-          const glm::dvec3 d = x.point - w.point;
-          const bool outside_window = glm::dot(d, -w.normal) > eps;
-          const bool facing = m.double_sided || glm::dot(-d, x.normal) > eps;
-          if (outside_window && facing) {
-            seen = true;
-            break;
-          }
+    for (const auto& t : s.triangles) {
+      for (const Eye& e : eyes) {
+        if (seenFrom(t, e.origin, e.ahead, e.points, double_sided)) {
+          seen = true;
+          break;
         }
-        if (seen) break;
       }
       if (seen) break;
     }
@@ -371,7 +396,7 @@ std::vector<bool> exteriorUnseenByTransitions(const Scene& scene) {
 
 }  // namespace
 
-Mesh buildMesh(const Scene& scene, const MeshOptions& options) {
+Mesh buildMesh(const Scene& scene, const MeshOptions& options, const std::vector<Viewpoint>& viewpoints) {
   Mesh mesh;
   double inside_area = 0, outside_area = 0, transition_area = 0;
   for (const auto& s : scene.surfaces) {
@@ -401,11 +426,12 @@ Mesh buildMesh(const Scene& scene, const MeshOptions& options) {
   mesh.patch_size = options.patch_size > 0 ? options.patch_size
                                            : std::max(3 * mesh.element_size, 1.0);
 
-  // Where the exterior size is chosen, an exterior surface no window sees sends nothing inside
-  // directly: it only reflects onto the rest of the exterior, which is solved per patch, so one
-  // element per patch is enough (on a building's skin, most of its exterior elements).
+  // Where the exterior size is chosen, an exterior surface that no window and no viewpoint
+  // outside the rooms sees sends nothing inside directly: it only reflects onto the rest of the
+  // exterior, which is solved per patch, so one element per patch is enough (on a building's
+  // skin, most of its exterior elements).
   const std::vector<bool> unseen =
-      options.exterior_element_size > 0 ? std::vector<bool>() : exteriorUnseenByTransitions(scene);
+      options.exterior_element_size > 0 ? std::vector<bool>() : exteriorUnseen(scene, viewpoints);
   Mesher mesher(scene, mesh, options.max_elements);
   for (uint32_t si = 0; si < scene.surfaces.size(); ++si) {
     const Surface& s = scene.surfaces[si];

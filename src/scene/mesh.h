@@ -74,7 +74,8 @@ struct Mesh {
   double exterior_element_size = 0;
   double transition_element_size = 0;
   double patch_size = 0;
-  // Exterior surfaces no window or opening sees, meshed one element per patch.
+  // Exterior surfaces that no window, opening or viewpoint outside the rooms sees, meshed one
+  // element per patch.
   size_t exterior_surfaces_unseen = 0;
 
   std::vector<uint32_t> triangle_tables;
@@ -83,7 +84,15 @@ struct Mesh {
   size_t count(Role r) const;
 };
 
-Mesh buildMesh(const Scene& scene, const MeshOptions& options = {});
+// Where a sensor or a camera looks from (its front hemisphere, `direction` unit or 0 for none).
+struct Viewpoint {
+  glm::dvec3 position{0};
+  glm::dvec3 direction{0};
+};
+
+// `viewpoints`: the run's sensors and cameras. Those outside the rooms see the exterior directly,
+// so what they see is meshed at the exterior size even where no window sees it.
+Mesh buildMesh(const Scene& scene, const MeshOptions& options = {}, const std::vector<Viewpoint>& viewpoints = {});
 
 // Per-vertex value as the area-weighted mean of the elements using the vertex.
 std::vector<glm::dvec3> interpolateToVertices(const Mesh& mesh,

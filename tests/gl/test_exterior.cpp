@@ -121,6 +121,10 @@ TEST_CASE("exterior: meshing the unseen skin one element per patch reads as the 
   for (double x : {0.6, 2.0, 3.4}) {
     for (double z : {0.6, 2.5, 4.4}) sensors.push_back({{x, 0.8, z}, {0, 1, 0}});
   }
+  // Outdoors, facing the south skin (under the overhang's shadow) and the east skin: what they
+  // see is meshed at the exterior size, so they read as the uniform mesh too.
+  sensors.push_back({{2, 1.5, 8}, {0, 0, -1}});
+  sensors.push_back({{6, 1.5, 2.5}, {-1, 0, 0}});
   Progress quiet(true);
   const SolveResult coarse = solveScene(s.scene, r, quiet, sensors);
   REQUIRE(coarse.mesh.exterior_surfaces_unseen > 0);

@@ -6,8 +6,10 @@
 #include <atomic>
 #include <cstring>
 #include <stdexcept>
+#include <thread>
 
 #include "annual/coefficients.h"
+#include "core/error.h"
 #include "daylight/pipeline.h"
 #include "gl_fixture.h"
 #include "radiosity/item_workers.h"
@@ -101,15 +103,73 @@ TEST_CASE("workers: every item is worked once, and a failure on any worker reach
   for (auto& w : by_worker) total += w.load();
   CHECK(total == int(calls.size()));
 
-  // A throw on whichever worker takes item 40 is rethrown here; the workers stay usable.
+  // A throw on a worker's own thread (not the caller's) is rethrown here. The caller's thread
+  // waits at item 0 until a worker has taken an item, so the workers surely get some.
+  std::atomic<bool> worker_took{false};
   CHECK_THROWS_WITH(workers.forEach(100,
-                                    [&](int, size_t i) {
-                                      if (i == 40) throw std::runtime_error("item 40 failed");
+                                    [&](int k, size_t i) {
+                                      if (k != 0) {
+                                        worker_took = true;
+                                        throw std::runtime_error("a worker failed");
+                                      }
+                                      while (i == 0 && !worker_took) std::this_thread::yield();
                                     }),
-                    "item 40 failed");
+                    "a worker failed");
+  // A throw on the caller's thread too, and a progress report that throws: the workers finish
+  // the batch first, and stay usable.
+  CHECK_THROWS_WITH(workers.forEach(100,
+                                    [&](int k, size_t) {
+                                      if (k == 0) throw std::runtime_error("the caller failed");
+                                    }),
+                    "the caller failed");
+  CHECK_THROWS_WITH(workers.forEach(
+                        50, [&](int, size_t) {}, [&](size_t) { throw std::runtime_error("progress failed"); }),
+                    "progress failed");
   std::atomic<int> after{0};
   workers.forEach(10, [&](int, size_t) { ++after; });
   CHECK(after.load() == 10);
+}
+
+TEST_CASE("workers: a worker whose context cannot be made is left out, and the rest work on") {
+  gl::Context& context = test::testContext();
+  const Scene scene = street();
+  const Mesh mesh = buildMesh(scene, settings(1).mesh);
+  ItemScene items(context, scene, mesh);
+  // Of workers 1..3, the second cannot make its context.
+  ItemWorkers workers(items, context, scene, 4, [&](int k) -> std::unique_ptr<gl::Context> {
+    if (k == 2) throw InternalError("no context for worker 2");
+    return gl::createOffscreenContext(test::testBackend());
+  });
+  CHECK(workers.size() == 3);
+  CHECK(workers.startWarning().find("only 3 of 4 GL worker contexts") != std::string::npos);
+  CHECK(workers.startWarning().find("no context for worker 2") != std::string::npos);
+  // The workers left are numbered 0..2, each drawing with its own scene.
+  const HemicubeLayout layout(48);
+  const glm::dvec3 eye(2, 1.2, 2.5);
+  const Frame frame = Frame::fromNormal({0, 0, 1});
+  std::vector<uint32_t> reference;
+  items.renderHemicube(layout, eye, frame, DrawSet{}, reference);
+  std::vector<std::vector<uint32_t>> drawn(12);
+  std::vector<int> by(12, -1);
+  workers.forEach(drawn.size(), [&](int k, size_t i) {
+    by[i] = k;
+    workers.items(k).renderHemicube(layout, eye, frame, DrawSet{}, drawn[i]);
+  });
+  for (size_t i = 0; i < drawn.size(); ++i) {
+    CAPTURE(i);
+    CHECK(by[i] >= 0);
+    CHECK(by[i] < 3);
+    CHECK(drawn[i] == reference);
+  }
+  // None can: the caller works alone.
+  ItemWorkers alone(items, context, scene, 3, [](int) -> std::unique_ptr<gl::Context> { throw InternalError("none"); });
+  CHECK(alone.size() == 1);
+  size_t count = 0;
+  alone.forEach(7, [&](int k, size_t) {
+    CHECK(k == 0);
+    ++count;
+  });
+  CHECK(count == 7);
 }
 
 TEST_CASE("workers: each worker's copy of the item scene draws the caller's item buffer") {
