@@ -117,9 +117,15 @@ TEST_CASE("workers: every item is worked once, and a failure on any worker reach
                     "a worker failed");
   // A throw on the caller's thread too, and a progress report that throws: the workers finish
   // the batch first, and stay usable.
+  // (The workers hold on to their first items until it has, so that it surely takes one.)
+  std::atomic<bool> caller_took{false};
   CHECK_THROWS_WITH(workers.forEach(100,
                                     [&](int k, size_t) {
-                                      if (k == 0) throw std::runtime_error("the caller failed");
+                                      if (k == 0) {
+                                        caller_took = true;
+                                        throw std::runtime_error("the caller failed");
+                                      }
+                                      while (!caller_took) std::this_thread::yield();
                                     }),
                     "the caller failed");
   CHECK_THROWS_WITH(workers.forEach(
