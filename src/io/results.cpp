@@ -179,6 +179,7 @@ nlohmann::ordered_json summaryJson(const SolveRequest& request, const SolveResul
   elements["patches"] = r.mesh.patches.size();
   elements["element_size_m"] = r.mesh.element_size;
   elements["exterior_element_size_m"] = r.mesh.exterior_element_size;
+  elements["exterior_surfaces_unseen"] = r.mesh.exterior_surfaces_unseen;
   elements["window_element_size_m"] = r.mesh.transition_element_size;
   elements["patch_size_m"] = r.mesh.patch_size;
   elements["scene_triangles"] = r.scene.triangleCount();

@@ -183,6 +183,8 @@ TEST_CASE("interop: a Honeybee model's sensor grids are the sensors, one row per
   CHECK(per_grid[0]["identifier"] == "Tiny_House_Zone");
   CHECK(per_grid[0]["sensors"] == grids[0]["sensors"].size());
   CHECK(per_grid[1]["first_row"] == 200);
+  // The houses' own skins are seen by no window: meshed one element per patch, and counted.
+  CHECK(summary["elements"]["exterior_surfaces_unseen"].get<int>() > 0);
   // The model's two views are rendered.
   CHECK(std::filesystem::exists(dir.path() / "out" / "view-tiny-house-zone.png"));
   CHECK(std::filesystem::exists(dir.path() / "out" / "view-tiny-garage.png"));

@@ -46,6 +46,7 @@ TEST_CASE("cli: a solve writes sensors.csv in input order and summary.json") {
   CHECK(summary["solve"]["interior"]["converged"] == true);
   CHECK(summary["gl"]["renderer"].get<std::string>().size() > 0);
   CHECK(summary["elements"]["total"].get<int>() > 100);
+  CHECK(summary["elements"]["exterior_surfaces_unseen"] == 0);  // no window, so no exterior is judged
 }
 
 TEST_CASE("cli: the same solve twice gives byte-identical sensors.csv") {
