@@ -242,7 +242,7 @@ const std::vector<OptionSpec>& optionTable() {
         {"--threads", "N", kGroupAccuracy,
          "threads drawing item buffers, each with its own GL context, 0..64 (default 0: the machine's cores, at most 8); "
          "results do not depend on it",
-         kAll, [](Parsed& p, auto& o, auto& v) { req(p).threads = int(inRange(parseInteger(v, o), 0, 64, o)); }},
+         kSolve | kAnnual, [](Parsed& p, auto& o, auto& v) { req(p).threads = int(inRange(parseInteger(v, o), 0, 64, o)); }},
 
         // annual
         {"--epw", "FILE", kGroupAnnual, "EPW weather: location from its header, hourly DNI and DHI (required)", kAnnual,
