@@ -256,30 +256,22 @@ void solveExterior(ItemWorkers& workers, const Mesh& mesh, const SolveRequest& s
     shines.push_back({d / e, e, col_ground});
   }
   for (size_t b = 0; b < B; ++b) shines.push_back({sun_bins[b], 1.0, col_sun + b});
-  // Drawn on the workers in batches; what each delivers is added in the order above, since
-  // the ground's column sums many.
-  const size_t batch = size_t(16) * size_t(workers.size());
-  std::vector<std::vector<std::pair<uint32_t, double>>> delivered;
-  for (size_t first = 0; first < shines.size(); first += batch) {
-    const size_t count = std::min(batch, shines.size() - first);
-    delivered.assign(count, {});
-    workers.forEach(
-        count,
-        [&](int k, size_t i) {
-          const Shine& sh = shines[first + i];
-          projectDirectional(workers.items(k), orientation.toScene(sh.to_source), sh.e, roleBit(Role::Exterior),
-                             exterior_draw, cell, popt,
-                             [&](uint32_t j, double flux) { delivered[i].emplace_back(j, flux); });
-        },
-        [&](size_t done) { progress.update(double(first + done)); });
-    for (size_t i = 0; i < count; ++i) {
-      const size_t column = shines[first + i].column;
-      for (const auto& [j, flux] : delivered[i]) {
-        direct[size_t(exterior.local(mesh.elements[j].patch)) * outside + column] += float(flux);
-      }
-      ++result.projections;
-    }
-  }
+  // Drawn on the workers; what each delivers is added in the order above, since the ground's
+  // column sums many.
+  workers.forEachInOrder(
+      shines.size(), 16,
+      [&](int k, size_t i) {
+        return projectedFlux(workers.items(k), orientation.toScene(shines[i].to_source), shines[i].e,
+                             roleBit(Role::Exterior), exterior_draw, cell, popt);
+      },
+      [&](size_t i, const std::vector<std::pair<uint32_t, double>>& flux) {
+        for (const auto& [j, f] : flux) {
+          direct[size_t(exterior.local(mesh.elements[j].patch)) * outside + shines[i].column] += float(f);
+        }
+        ++result.projections;
+        return true;
+      },
+      [&](size_t done) { progress.update(double(done)); });
   progress.end();
   progress.begin("exterior interreflection");
   const std::vector<float> phi = exterior.solve(direct, outside);
@@ -467,30 +459,24 @@ void transferColumns(ItemWorkers& workers, const InteriorInputs& in, const Solve
     if (isTransition(mesh.elements[j].role)) transitions.push_back(j);
   }
   progress.begin("window transfer", double(transitions.size()));
-  const size_t batch = size_t(8) * size_t(workers.size());
-  std::vector<Additions> measured;
-  for (size_t first = 0; first < transitions.size(); first += batch) {
-    const size_t n = std::min(batch, transitions.size() - first);
-    measured.assign(n, Additions{});
-    workers.forEach(
-        n, [&](int k, size_t i) { measured[i] = measure(k, transitions[first + i]); },
-        [&](size_t done) { progress.update(double(first + done)); });
-    for (size_t i = 0; i < n; ++i) {
-      Additions& a = measured[i];
-      if (a.blocked) continue;
-      hemicubes += 2;
-      if (a.shaded) {
-        // Lambertian: every element it sees takes its form factor's share of each source.
-        for (const auto& [element, f] : a.spread) {
-          float* d = &light.direct_in[size_t(element) * S];
-          for (size_t src = 0; src < S; ++src) d[src] += f * a.emitted[src];
+  workers.forEachInOrder(
+      transitions.size(), 8, [&](int k, size_t i) { return measure(k, transitions[i]); },
+      [&](size_t i, Additions& a) {
+        if (a.blocked) return true;
+        hemicubes += 2;
+        if (a.shaded) {
+          // Lambertian: every element it sees takes its form factor's share of each source.
+          for (const auto& [element, f] : a.spread) {
+            float* d = &light.direct_in[size_t(element) * S];
+            for (size_t src = 0; src < S; ++src) d[src] += f * a.emitted[src];
+          }
+          light.shade_emitted[transitions[i]] = std::move(a.emitted);
+          return true;
         }
-        light.shade_emitted[transitions[first + i]] = std::move(a.emitted);
-        continue;
-      }
-      for (const auto& [index, value] : a.adds) light.direct_in[index] += value;
-    }
-  }
+        for (const auto& [index, value] : a.adds) light.direct_in[index] += value;
+        return true;
+      },
+      [&](size_t done) { progress.update(double(done)); });
   progress.end(std::to_string(transitions.size()) + " elements");
 }
 

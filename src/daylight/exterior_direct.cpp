@@ -90,6 +90,15 @@ void projectDirectional(ItemScene& items, const glm::dvec3& to_source, double no
   }
 }
 
+std::vector<std::pair<uint32_t, double>> projectedFlux(ItemScene& items, const glm::dvec3& to_source,
+                                                       double normal_illuminance, RoleMask receivers, DrawSet draw,
+                                                       double cell_size, const ProjectionOptions& options) {
+  std::vector<std::pair<uint32_t, double>> flux;
+  projectDirectional(items, to_source, normal_illuminance, receivers, draw, cell_size, options,
+                     [&](uint32_t j, double f) { flux.emplace_back(j, f); });
+  return flux;
+}
+
 size_t shineOnExterior(ItemWorkers& workers, const sky::DaylightConditions& daylight,
                        const Orientation& orientation, RadiositySolver& exterior,
                        const ProjectionOptions& options, Progress* progress) {
@@ -127,27 +136,21 @@ size_t shineOnExterior(ItemWorkers& workers, const sky::DaylightConditions& dayl
     }
   }
   if (progress) progress->begin("exterior direct (sun, 145 sky and 145 ground projections)", double(beams.size()));
-  // Drawn on the workers in batches; each beam's flux is delivered in beam order, so the sums
-  // do not depend on the workers.
-  const size_t batch = size_t(8) * size_t(workers.size());
-  std::vector<std::vector<std::pair<uint32_t, double>>> delivered;
-  for (size_t first = 0; first < beams.size(); first += batch) {
-    const size_t n = std::min(batch, beams.size() - first);
-    delivered.assign(n, {});
-    workers.forEach(
-        n,
-        [&](int k, size_t i) {
-          const Beam& beam = beams[first + i];
-          projectDirectional(workers.items(k), beam.to_source, beam.normal_illuminance, roleBit(Role::Exterior), draw,
-                             cell, options, [&](uint32_t j, double flux) { delivered[i].emplace_back(j, flux); });
-        },
-        [&](size_t done) {
-          if (progress) progress->update(double(first + done));
-        });
-    for (const auto& beam : delivered) {
-      for (const auto& [j, flux] : beam) exterior.addIncident(j, glm::dvec3(flux));
-    }
-  }
+  // Drawn on the workers; each beam's flux is delivered in beam order, so the sums do not
+  // depend on the workers.
+  workers.forEachInOrder(
+      beams.size(), 8,
+      [&](int k, size_t i) {
+        return projectedFlux(workers.items(k), beams[i].to_source, beams[i].normal_illuminance,
+                             roleBit(Role::Exterior), draw, cell, options);
+      },
+      [&](size_t, const std::vector<std::pair<uint32_t, double>>& beam) {
+        for (const auto& [j, flux] : beam) exterior.addIncident(j, glm::dvec3(flux));
+        return true;
+      },
+      [&](size_t done) {
+        if (progress) progress->update(double(done));
+      });
   if (progress) progress->end(std::to_string(beams.size()) + " projections");
   return beams.size();
 }

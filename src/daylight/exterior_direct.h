@@ -29,5 +29,10 @@ void projectDirectional(ItemScene& items, const glm::dvec3& to_source, double no
                         RoleMask receivers, DrawSet draw, double cell_size,
                         const ProjectionOptions& options,
                         const std::function<void(uint32_t, double)>& deliver);
+// The same, as the list of (element, photopic flux) in delivery order: for projections drawn
+// on several workers and delivered afterwards in a fixed order.
+std::vector<std::pair<uint32_t, double>> projectedFlux(ItemScene& items, const glm::dvec3& to_source,
+                                                       double normal_illuminance, RoleMask receivers, DrawSet draw,
+                                                       double cell_size, const ProjectionOptions& options);
 
 }  // namespace dayflux

@@ -120,31 +120,25 @@ WindowTransferStats transferThroughWindows(ItemWorkers& workers, const OutsideLu
     return transfer;
   };
   if (progress) progress->begin("window transfer", double(transitions.size()));
-  // In batches, to bound the memory the measured shots hold.
-  const size_t batch = size_t(16) * size_t(workers.size());
-  std::vector<Transfer> transfers;
-  for (size_t first = 0; first < transitions.size(); first += batch) {
-    const size_t n = std::min(batch, transitions.size() - first);
-    transfers.assign(n, Transfer{});
-    workers.forEach(
-        n, [&](int k, size_t i) { transfers[i] = gatherAndMeasure(k, transitions[first + i]); },
-        [&](size_t done) {
-          if (progress) progress->update(double(first + done));
-        });
-    for (size_t i = 0; i < n; ++i) {
-      const Transfer& t = transfers[i];
-      stats.hemicubes += 1;
-      const double before = interior.injectedFlux();
-      if (t.shaded) {
-        interior.addEmitted(transitions[first + i], t.emitted);
-      } else if (t.shoots) {
-        interior.takeDirectional(t.shot);
+  // Taken in element order; in batches, to bound the memory the measured shots hold.
+  workers.forEachInOrder(
+      transitions.size(), 16, [&](int k, size_t i) { return gatherAndMeasure(k, transitions[i]); },
+      [&](size_t i, const Transfer& t) {
         stats.hemicubes += 1;
-      }
-      stats.transmitted += interior.injectedFlux() - before;
-      ++stats.elements;
-    }
-  }
+        const double before = interior.injectedFlux();
+        if (t.shaded) {
+          interior.addEmitted(transitions[i], t.emitted);
+        } else if (t.shoots) {
+          interior.takeDirectional(t.shot);
+          stats.hemicubes += 1;
+        }
+        stats.transmitted += interior.injectedFlux() - before;
+        ++stats.elements;
+        return true;
+      },
+      [&](size_t done) {
+        if (progress) progress->update(double(done));
+      });
   if (progress) progress->end(std::to_string(stats.elements) + " elements");
   return stats;
 }

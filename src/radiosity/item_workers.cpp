@@ -117,7 +117,7 @@ void ItemWorkers::serve(Thread& self) {
       if (stopping_) return;
       seen = generation_;
     }
-    drain(self.index);
+    drain(self.index, {});
     {
       std::lock_guard lock(mutex_);
       --busy_;
@@ -126,7 +126,12 @@ void ItemWorkers::serve(Thread& self) {
   }
 }
 
-void ItemWorkers::drain(int worker) {
+void ItemWorkers::keepFirstError() {
+  std::lock_guard lock(mutex_);
+  if (!error_) error_ = std::current_exception();
+}
+
+void ItemWorkers::drain(int worker, const std::function<void(size_t)>& after_item) {
   for (;;) {
     size_t i = 0;
     {
@@ -137,11 +142,14 @@ void ItemWorkers::drain(int worker) {
     try {
       (*work_)(worker, i);
     } catch (...) {
-      std::lock_guard lock(mutex_);
-      if (!error_) error_ = std::current_exception();
+      keepFirstError();
     }
-    std::lock_guard lock(mutex_);
-    ++complete_;
+    size_t complete = 0;
+    {
+      std::lock_guard lock(mutex_);
+      complete = ++complete_;
+    }
+    if (after_item) after_item(complete);
   }
 }
 
@@ -160,35 +168,15 @@ void ItemWorkers::forEach(size_t n, const std::function<void(int, size_t)>& work
   wake_.notify_all();
   // The caller's thread works too, and reports progress between its own items. A progress
   // call that throws ends the batch like a failed item: the workers finish first.
-  auto report = [&](size_t complete) {
+  const std::function<void(size_t)> report = [&](size_t complete) {
     if (!done) return;
     try {
       done(complete);
     } catch (...) {
-      std::lock_guard lock(mutex_);
-      if (!error_) error_ = std::current_exception();
+      keepFirstError();
     }
   };
-  for (;;) {
-    size_t i = 0;
-    {
-      std::lock_guard lock(mutex_);
-      if (error_ || next_ >= count_) break;
-      i = next_++;
-    }
-    try {
-      work(0, i);
-    } catch (...) {
-      std::lock_guard lock(mutex_);
-      if (!error_) error_ = std::current_exception();
-    }
-    size_t complete = 0;
-    {
-      std::lock_guard lock(mutex_);
-      complete = ++complete_;
-    }
-    report(complete);
-  }
+  drain(0, report);
   size_t complete = 0;
   {
     std::unique_lock lock(mutex_);

@@ -8,6 +8,7 @@
 // Results never depend on how many workers there are or which one took an item: each item's
 // work reads only shared, unchanging state and writes only its own slot, and whatever is summed
 // across items is summed afterwards in item order.
+#include <algorithm>
 #include <condition_variable>
 #include <cstddef>
 #include <exception>
@@ -16,6 +17,7 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 #include "gl/context.h"
@@ -52,6 +54,31 @@ class ItemWorkers {
   void forEach(size_t n, const std::function<void(int worker, size_t i)>& work,
                const std::function<void(size_t done)>& done = {});
 
+  // The pattern of every stage whose items add into shared sums: measure(worker, i) for every
+  // i in [0, n) on the workers, `per_worker` items each at a time, and take(i, measured) on the
+  // caller's thread in item order, so that the sums never depend on who measured what; only one
+  // batch of measurements is held at once. take returns false to stop there. `done` as forEach's,
+  // over all n.
+  template <class Measure, class Take>
+  void forEachInOrder(size_t n, size_t per_worker, const Measure& measure, const Take& take,
+                      const std::function<void(size_t done)>& done = {}) {
+    using Measured = std::invoke_result_t<const Measure&, int, size_t>;
+    const size_t batch = per_worker * size_t(size());
+    std::vector<Measured> measured;
+    for (size_t first = 0; first < n; first += batch) {
+      const size_t count = std::min(batch, n - first);
+      measured.assign(count, Measured{});
+      forEach(
+          count, [&](int k, size_t i) { measured[i] = measure(k, first + i); },
+          [&](size_t complete) {
+            if (done) done(first + complete);
+          });
+      for (size_t i = 0; i < count; ++i) {
+        if (!take(first + i, measured[i])) return;
+      }
+    }
+  }
+
  private:
   struct Thread {
     std::thread thread;
@@ -62,8 +89,10 @@ class ItemWorkers {
   };
   void serve(Thread& self);
   void stop();  // ends and joins the threads
-  // Takes and runs items of the current batch until none is left.
-  void drain(int worker);
+  // Takes and runs items of the current batch until none is left, calling after_item (if any)
+  // with the number complete after each.
+  void drain(int worker, const std::function<void(size_t complete)>& after_item);
+  void keepFirstError();  // in a catch block: keeps the exception unless one is kept already
 
   ItemScene& main_;
   std::vector<std::unique_ptr<Thread>> threads_;

@@ -95,25 +95,26 @@ void RadiositySolver::shootPatch(uint32_t p) {
   if (!row_kept_[p]) {
     std::vector<RowEntry> row = rowOf(p, scene_, integrator_, ids_);
     ++stats_.hemicubes;
-    const size_t bytes = row.size() * sizeof(RowEntry);
-    if (row_bytes_ + bytes <= options_.row_cache_bytes) {
-      rows_[p] = std::move(row);
-      row_kept_[p] = 1;
-      row_bytes_ += bytes;
-    } else {
-      glm::dvec3 delivered(0);
-      for (const RowEntry& r : row) {
-        const glm::dvec3 f = double(r.factor) * flux;
-        receive(r.element, f);
-        delivered += f;
-      }
-      escaped_ += flux - delivered;
-      ++stats_.shots;
+    if (!keepRow(p, row)) {
+      deliverRow(row, flux);
       return;
     }
   }
+  deliverRow(rows_[p], flux);
+}
+
+bool RadiositySolver::keepRow(uint32_t p, std::vector<RowEntry>& row) {
+  const size_t bytes = row.size() * sizeof(RowEntry);
+  if (row_bytes_ + bytes > options_.row_cache_bytes) return false;
+  rows_[p] = std::move(row);
+  row_kept_[p] = 1;
+  row_bytes_ += bytes;
+  return true;
+}
+
+void RadiositySolver::deliverRow(const std::vector<RowEntry>& row, const glm::dvec3& flux) {
   glm::dvec3 delivered(0);
-  for (const RowEntry& r : rows_[p]) {
+  for (const RowEntry& r : row) {
     const glm::dvec3 f = double(r.factor) * flux;
     receive(r.element, f);
     delivered += f;
@@ -189,26 +190,18 @@ void RadiositySolver::prepareRows(ItemWorkers& workers) {
   for (int k = 0; k < workers.size(); ++k) {
     per_worker.push_back(std::make_unique<Worker>(Worker{HemicubeIntegrator(layout_, workers.items(k), options_.hybrid), {}}));
   }
-  // In batches, so that the budget is checked in patch order as shootPatch would.
-  const size_t batch = size_t(16) * size_t(workers.size());
-  std::vector<std::vector<RowEntry>> rows;
-  for (size_t first = 0; first < wanted.size(); first += batch) {
-    const size_t n = std::min(batch, wanted.size() - first);
-    rows.assign(n, {});
-    workers.forEach(n, [&](int k, size_t i) {
-      Worker& w = *per_worker[size_t(k)];
-      rows[i] = rowOf(wanted[first + i], workers.items(k), w.integrator, w.ids);
-    });
-    for (size_t i = 0; i < n; ++i) {
-      const size_t bytes = rows[i].size() * sizeof(RowEntry);
-      if (row_bytes_ + bytes > options_.row_cache_bytes) return;
-      const uint32_t p = wanted[first + i];
-      rows_[p] = std::move(rows[i]);
-      row_kept_[p] = 1;
-      row_bytes_ += bytes;
-      ++stats_.hemicubes;
-    }
-  }
+  // In patch order, so that the budget is checked as shootPatch would.
+  workers.forEachInOrder(
+      wanted.size(), 16,
+      [&](int k, size_t i) {
+        Worker& w = *per_worker[size_t(k)];
+        return rowOf(wanted[i], workers.items(k), w.integrator, w.ids);
+      },
+      [&](size_t i, std::vector<RowEntry>& row) {
+        if (!keepRow(wanted[i], row)) return false;
+        ++stats_.hemicubes;
+        return true;
+      });
 }
 
 std::vector<HemicubeShare> RadiositySolver::formFactorsFrom(const glm::dvec3& eye_on_surface,

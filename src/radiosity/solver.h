@@ -111,6 +111,10 @@ class RadiositySolver {
   void shootPatch(uint32_t p);
   std::vector<RowEntry> rowOf(uint32_t p, ItemScene& scene, HemicubeIntegrator& integrator,
                               std::vector<uint32_t>& ids) const;
+  // Keeps patch p's row (taking it) if the budget allows; false, and the row untouched, if not.
+  bool keepRow(uint32_t p, std::vector<RowEntry>& row);
+  // One shot of `flux` along a row.
+  void deliverRow(const std::vector<RowEntry>& row, const glm::dvec3& flux);
   void receive(uint32_t j, const glm::dvec3& flux);
 
   ItemScene& scene_;

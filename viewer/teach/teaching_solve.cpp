@@ -54,11 +54,9 @@ void TeachingSolve::start(gl::Context& context, Progress& progress) {
   exterior_ = std::make_unique<RadiositySolver>(*items_, roleBit(Role::Exterior), exteriorDraw(),
                                                 request.solver, &progress);
   exterior_->addEmission();
-  {
-    // On the viewer's own context only: the teaching solve is stepped in the window's thread.
-    ItemWorkers one(*items_, context, scene_, 1);
-    shineOnExterior(one, daylight_, orientation_, *exterior_, projection_, &progress);
-  }
+  // On the viewer's own context only: the teaching solve is stepped in the window's thread.
+  ItemWorkers one(*items_, context, scene_, 1);
+  shineOnExterior(one, daylight_, orientation_, *exterior_, projection_, &progress);
   SolverStats exterior_stats;
   if (mesh_.count(Role::Exterior) > 0) exterior_stats = exterior_->solve();
   exterior_exitance_.assign(mesh_.elements.size(), glm::dvec3(0));
@@ -77,7 +75,6 @@ void TeachingSolve::start(gl::Context& context, Progress& progress) {
   outside_ = std::make_unique<OutsideLuminance>(daylight_, orientation_);
   const bool light_outside = daylit || exterior_stats.injected > 0;
   if (transitions && light_outside) {
-    ItemWorkers one(*items_, context, scene_, 1);
     transferThroughWindows(one, *outside_, *optics_, exterior_exitance_, *interior_,
                            request.window_hemicube > 0 ? request.window_hemicube : request.solver.hemicube,
                            &progress);
