@@ -13,27 +13,17 @@
 #include "daylight/pipeline.h"
 #include "gl_fixture.h"
 #include "radiosity/item_workers.h"
-#include "scene_builder.h"
+#include "street_scene.h"
 
 using namespace dayflux;
 
 namespace {
 
-// A grey room with a south window under a blind group, a little exterior (a ground and a
-// building across the street), and a table: every kind of element the stages treat apart.
-Scene street() {
-  test::SceneBuilder sb;
-  const int grey = sb.material(glm::dvec3(0.5));
-  const int light = sb.material(glm::dvec3(0.7));
-  const int dark = sb.material(glm::dvec3(0.3));
-  sb.boxInside({0, 0, 0}, {4, 2.8, 5}, light);
-  sb.scene().surfaces.erase(sb.scene().surfaces.begin() + 5);  // the z = 5 wall, again with the window
-  sb.rectangleWithHole({0, 0, 5}, {0, 2.8, 0}, {4, 0, 0}, 0.3, 0.8, 0.2, 0.8, light);
-  sb.rectangle({0.8, 0.84, 5}, {0, 1.4, 0}, {2.4, 0, 0}, sb.glass(0.75), Role::Window, "window");
-  sb.rectangle({1, 0.75, 1}, {0, 0, 1.2}, {2, 0, 0}, grey, Role::Interior, "table");
-  sb.rectangle({-20, -0.01, -20}, {0, 0, 50}, {44, 0, 0}, dark, Role::Exterior, "ground");
-  sb.rectangle({-6, 0, 14}, {0, 8, 0}, {16, 0, 0}, grey, Role::Exterior, "building across");
-  Scene scene = sb.build();
+// The test street (street_scene.h: a room, its window, the skin, an overhang, the ground and
+// the building across), its window under an operable blind: every kind of element the stages
+// treat apart.
+Scene blindStreet() {
+  Scene scene = test::street().scene;
   for (Surface& s : scene.surfaces) {
     if (s.role == Role::Window) s.shade_group = 0;
   }
@@ -67,6 +57,38 @@ std::vector<Sensor> sensorsOf() {
   return s;
 }
 
+// The street's item scene on the test's context.
+struct StreetItems {
+  gl::Context& context = test::testContext();
+  const Scene scene = blindStreet();
+  const Mesh mesh = buildMesh(scene, settings(1).mesh);
+  ItemScene items{context, scene, mesh};
+};
+
+// Draws the same hemicube as n items on the workers, each with its worker's copy of the item
+// scene; checks every one against the caller's own, and returns which worker drew each.
+std::vector<int> drawOnWorkers(ItemWorkers& workers, ItemScene& items, size_t n) {
+  const HemicubeLayout layout(64);
+  const glm::dvec3 eye(2, 1.2, 2.5);
+  const Frame frame = Frame::fromNormal(glm::normalize(glm::dvec3(0.2, 0.3, 1)));
+  std::vector<uint32_t> reference;
+  items.renderHemicube(layout, eye, frame, DrawSet{}, reference);
+  size_t seen = 0;
+  for (uint32_t id : reference) seen += id != 0;
+  CHECK(seen > reference.size() / 2);  // the room fills the view: a blank buffer proves nothing
+  std::vector<std::vector<uint32_t>> drawn(n);
+  std::vector<int> by(n, -1);
+  workers.forEach(n, [&](int k, size_t i) {
+    by[i] = k;
+    workers.items(k).renderHemicube(layout, eye, frame, DrawSet{}, drawn[i]);
+  });
+  for (size_t i = 0; i < n; ++i) {
+    CAPTURE(i);
+    CHECK(drawn[i] == reference);
+  }
+  return by;
+}
+
 template <class T>
 bool sameBits(const std::vector<T>& a, const std::vector<T>& b) {
   return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
@@ -75,11 +97,8 @@ bool sameBits(const std::vector<T>& a, const std::vector<T>& b) {
 }  // namespace
 
 TEST_CASE("workers: every item is worked once, and a failure on any worker reaches the caller") {
-  gl::Context& context = test::testContext();
-  const Scene scene = street();
-  const Mesh mesh = buildMesh(scene, settings(1).mesh);
-  ItemScene items(context, scene, mesh);
-  ItemWorkers workers(items, context, scene, 3);
+  StreetItems s;
+  ItemWorkers workers(s.items, s.context, s.scene, 3);
   REQUIRE(workers.size() == 3);
   CHECK(workers.startWarning().empty());
   std::vector<std::atomic<int>> calls(257);
@@ -137,12 +156,9 @@ TEST_CASE("workers: every item is worked once, and a failure on any worker reach
 }
 
 TEST_CASE("workers: a worker whose context cannot be made is left out, and the rest work on") {
-  gl::Context& context = test::testContext();
-  const Scene scene = street();
-  const Mesh mesh = buildMesh(scene, settings(1).mesh);
-  ItemScene items(context, scene, mesh);
+  StreetItems s;
   // Of workers 1..3, the second cannot make its context.
-  ItemWorkers workers(items, context, scene, 4, [&](int k) -> std::unique_ptr<gl::Context> {
+  ItemWorkers workers(s.items, s.context, s.scene, 4, [&](int k) -> std::unique_ptr<gl::Context> {
     if (k == 2) throw InternalError("no context for worker 2");
     return gl::createOffscreenContext(test::testBackend());
   });
@@ -150,25 +166,12 @@ TEST_CASE("workers: a worker whose context cannot be made is left out, and the r
   CHECK(workers.startWarning().find("only 3 of 4 GL worker contexts") != std::string::npos);
   CHECK(workers.startWarning().find("no context for worker 2") != std::string::npos);
   // The workers left are numbered 0..2, each drawing with its own scene.
-  const HemicubeLayout layout(48);
-  const glm::dvec3 eye(2, 1.2, 2.5);
-  const Frame frame = Frame::fromNormal({0, 0, 1});
-  std::vector<uint32_t> reference;
-  items.renderHemicube(layout, eye, frame, DrawSet{}, reference);
-  std::vector<std::vector<uint32_t>> drawn(12);
-  std::vector<int> by(12, -1);
-  workers.forEach(drawn.size(), [&](int k, size_t i) {
-    by[i] = k;
-    workers.items(k).renderHemicube(layout, eye, frame, DrawSet{}, drawn[i]);
-  });
-  for (size_t i = 0; i < drawn.size(); ++i) {
-    CAPTURE(i);
-    CHECK(by[i] >= 0);
-    CHECK(by[i] < 3);
-    CHECK(drawn[i] == reference);
+  for (int k : drawOnWorkers(workers, s.items, 12)) {
+    CHECK(k >= 0);
+    CHECK(k < 3);
   }
   // None can: the caller works alone.
-  ItemWorkers alone(items, context, scene, 3, [](int) -> std::unique_ptr<gl::Context> { throw InternalError("none"); });
+  ItemWorkers alone(s.items, s.context, s.scene, 3, [](int) -> std::unique_ptr<gl::Context> { throw InternalError("none"); });
   CHECK(alone.size() == 1);
   size_t count = 0;
   alone.forEach(7, [&](int k, size_t) {
@@ -179,24 +182,9 @@ TEST_CASE("workers: a worker whose context cannot be made is left out, and the r
 }
 
 TEST_CASE("workers: each worker's copy of the item scene draws the caller's item buffer") {
-  gl::Context& context = test::testContext();
-  const Scene scene = street();
-  const Mesh mesh = buildMesh(scene, settings(1).mesh);
-  ItemScene items(context, scene, mesh);
-  ItemWorkers workers(items, context, scene, 3);
-  const HemicubeLayout layout(64);
-  const glm::dvec3 eye(2, 1.2, 2.5);
-  const Frame frame = Frame::fromNormal(glm::normalize(glm::dvec3(0.2, 0.3, 1)));
-  std::vector<uint32_t> reference;
-  items.renderHemicube(layout, eye, frame, DrawSet{}, reference);
-  std::vector<std::vector<uint32_t>> drawn(6);
-  workers.forEach(drawn.size(), [&](int k, size_t i) {
-    workers.items(k).renderHemicube(layout, eye, frame, DrawSet{}, drawn[i]);
-  });
-  size_t seen = 0;
-  for (uint32_t id : reference) seen += id != 0;
-  CHECK(seen > reference.size() / 2);  // the room fills the view: a blank buffer proves nothing
-  for (const auto& d : drawn) CHECK(d == reference);
+  StreetItems s;
+  ItemWorkers workers(s.items, s.context, s.scene, 3);
+  drawOnWorkers(workers, s.items, 6);
 }
 
 TEST_CASE("workers: a solve reads the same bits on one thread and on three") {
@@ -205,8 +193,8 @@ TEST_CASE("workers: a solve reads the same bits on one thread and on three") {
     CAPTURE(closed);
     SolveRequest one = settings(1), three = settings(3);
     if (closed) one.shade_states = three.shade_states = {{"blind", true}};
-    const SolveResult a = solveScene(street(), one, quiet, sensorsOf());
-    const SolveResult b = solveScene(street(), three, quiet, sensorsOf());
+    const SolveResult a = solveScene(blindStreet(), one, quiet, sensorsOf());
+    const SolveResult b = solveScene(blindStreet(), three, quiet, sensorsOf());
     REQUIRE(a.readings.size() == sensorsOf().size());
     REQUIRE(b.readings.size() == a.readings.size());
     double brightest = 0;
@@ -226,7 +214,7 @@ TEST_CASE("workers: a solve reads the same bits on one thread and on three") {
 
 TEST_CASE("workers: daylight coefficients are the same bits on one thread and on three") {
   Progress quiet(true);
-  const Scene scene = street();
+  const Scene scene = blindStreet();
   for (bool shaded : {false, true}) {
     CAPTURE(shaded);
     annual::CoefficientRequest q;
